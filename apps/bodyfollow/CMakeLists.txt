@@ -1,0 +1,11 @@
+# The one command-line program. Each subcommand group lives in its own cmd_<group>.cpp.
+add_executable(bodyfollow
+  main.cpp
+  data_paths.cpp
+  cmd_robot.cpp)
+target_link_libraries(bodyfollow PRIVATE
+  bodyfollow::core bodyfollow::config bodyfollow::kinematics bodyfollow_bench
+  CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(bodyfollow PRIVATE BODYFOLLOW_SOURCE_DIR="${BODYFOLLOW_SOURCE_DIR}"
+                                              BODYFOLLOW_VERSION="${PROJECT_VERSION}")
+bodyfollow_apply_flags(bodyfollow)

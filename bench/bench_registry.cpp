@@ -1,0 +1,10 @@
+#include "bodyfollow/bench/bench.hpp"
+
+namespace bodyfollow::bench {
+
+void add_bench_commands(CLI::App& bench) {
+  bench.require_subcommand(1);
+  // Each benchmark adds itself here: add_<name>(bench);
+}
+
+}  // namespace bodyfollow::bench

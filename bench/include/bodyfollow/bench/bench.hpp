@@ -1,0 +1,10 @@
+#pragma once
+// `bodyfollow bench <name>`: each benchmark registers a subcommand under `bench`.
+#include <CLI/CLI.hpp>
+
+namespace bodyfollow::bench {
+
+// Adds every benchmark as a subcommand of `bench`.
+void add_bench_commands(CLI::App& bench);
+
+}  // namespace bodyfollow::bench

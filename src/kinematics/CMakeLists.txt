@@ -1,0 +1,8 @@
+# Robot model from URDF, FK, Jacobians, manipulability, IK.
+bodyfollow_module(kinematics
+  SOURCES
+    src/robot_model.cpp
+    src/chain.cpp
+    src/manipulability.cpp
+  DEPENDS bodyfollow::core Eigen3::Eigen
+  PRIVATE_DEPENDS bodyfollow_urdfdom)

@@ -1,0 +1,1 @@
+#include "bodyfollow/kinematics/robot_model.hpp"
