@@ -1,10 +1,17 @@
 # Benchmarks, run as `bodyfollow bench <name> [--json]`. Each compares ours with the named
 # reference in the same run; see docs/benchmarks.md.
+# The KDL comparison, shared by benchmarks and tests.
+add_library(bodyfollow_kdl_reference kdl/kdl_reference.cpp)
+target_include_directories(bodyfollow_kdl_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(bodyfollow_kdl_reference PUBLIC bodyfollow::kinematics bodyfollow_kdl)
+bodyfollow_apply_flags(bodyfollow_kdl_reference)
+
 add_library(bodyfollow_bench
-  bench_registry.cpp)
+  bench_registry.cpp
+  bench_kinematics.cpp)
 target_include_directories(bodyfollow_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bodyfollow_bench
   PUBLIC CLI11::CLI11
-  PRIVATE bodyfollow::core bodyfollow::kinematics bodyfollow_kdl nlohmann_json::nlohmann_json)
+  PRIVATE bodyfollow::core bodyfollow::kinematics bodyfollow_kdl_reference nlohmann_json::nlohmann_json)
 target_compile_definitions(bodyfollow_bench PRIVATE BODYFOLLOW_SOURCE_DIR="${BODYFOLLOW_SOURCE_DIR}")
 bodyfollow_apply_flags(bodyfollow_bench)

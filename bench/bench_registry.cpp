@@ -5,6 +5,7 @@ namespace bodyfollow::bench {
 void add_bench_commands(CLI::App& bench) {
   bench.require_subcommand(1);
   // Each benchmark adds itself here: add_<name>(bench);
+  add_kinematics_bench(bench);
 }
 
 }  // namespace bodyfollow::bench

@@ -10,9 +10,9 @@ bodyfollow_apply_flags(bodyfollow_test_support)
 # ctest. Tests find models/ and config/ through BODYFOLLOW_SOURCE_DIR.
 function(bodyfollow_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:bodyfollow_test_support>)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-  target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} GTest::gtest GTest::gtest_main)
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE bodyfollow_test_support ${ARG_DEPENDS} GTest::gtest
+                                        GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE BODYFOLLOW_SOURCE_DIR="${BODYFOLLOW_SOURCE_DIR}")
   bodyfollow_apply_flags(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)

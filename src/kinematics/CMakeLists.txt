@@ -4,5 +4,6 @@ bodyfollow_module(kinematics
     src/robot_model.cpp
     src/chain.cpp
     src/manipulability.cpp
+    src/named_chains.cpp
   DEPENDS bodyfollow::core Eigen3::Eigen
   PRIVATE_DEPENDS bodyfollow_urdfdom)

@@ -7,4 +7,6 @@ namespace bodyfollow::bench {
 // Adds every benchmark as a subcommand of `bench`.
 void add_bench_commands(CLI::App& bench);
 
+void add_kinematics_bench(CLI::App& bench);  // bench_kinematics.cpp
+
 }  // namespace bodyfollow::bench

@@ -19,6 +19,7 @@ class Chain {
     Eigen::Vector3d p_prev;        // origin of this joint frame in the previous joint's frame
     Eigen::Vector3d axis;          // unit axis in this joint frame
     JointType type = JointType::revolute;
+    bool axis_is_z = false;        // the common case (every TIAGo arm joint): a cheaper update
   };
 
   Chain() = default;
@@ -52,6 +53,7 @@ class Chain {
 
  private:
   friend class RobotModel;
+  void classify_axes();
   std::string root_, tip_;
   std::vector<std::string> joint_names_;
   std::vector<int> model_joints_;

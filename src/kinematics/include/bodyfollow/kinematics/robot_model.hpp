@@ -48,6 +48,8 @@ class RobotModel {
   // The serial chain from `root` to `tip` (root must be an ancestor of tip).
   // Throws std::invalid_argument naming the unknown link or the broken path.
   [[nodiscard]] Chain chain(std::string_view root, std::string_view tip) const;
+  // Indices into joints() of every joint (fixed ones too) from `root` down to `tip`.
+  [[nodiscard]] std::vector<int> path(std::string_view root, std::string_view tip) const;
 
  private:
   std::string name_;
