@@ -24,6 +24,7 @@ set(BODYFOLLOW_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(src/core)
 add_subdirectory(src/config)
 add_subdirectory(src/kinematics)
+add_subdirectory(src/eval)
 add_subdirectory(bench)
 add_subdirectory(apps/bodyfollow)
 

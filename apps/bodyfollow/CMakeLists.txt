@@ -2,7 +2,9 @@
 add_executable(bodyfollow
   main.cpp
   data_paths.cpp
-  cmd_robot.cpp)
+  cmd_demo.cpp
+  cmd_robot.cpp
+  cmd_config.cpp)
 target_link_libraries(bodyfollow PRIVATE
   bodyfollow::core bodyfollow::config bodyfollow::kinematics bodyfollow_bench
   CLI11::CLI11 nlohmann_json::nlohmann_json)

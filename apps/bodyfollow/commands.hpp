@@ -5,5 +5,7 @@
 namespace bodyfollow::app {
 
 void add_robot_commands(CLI::App& app);  // robot info, robot fk
+void add_demo_command(CLI::App& app);    // demo
+void add_config_commands(CLI::App& app);  // config check, config show, config doc
 
 }  // namespace bodyfollow::app

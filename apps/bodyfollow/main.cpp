@@ -15,7 +15,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", BODYFOLLOW_VERSION);
   app.require_subcommand(1);
 
+  bodyfollow::app::add_demo_command(app);
   bodyfollow::app::add_robot_commands(app);
+  bodyfollow::app::add_config_commands(app);
   auto* bench = app.add_subcommand("bench", "Benchmarks against the named comparison (--json)");
   bodyfollow::bench::add_bench_commands(*bench);
 

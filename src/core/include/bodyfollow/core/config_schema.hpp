@@ -7,9 +7,11 @@
 //   template <class V> void describe(V& v) {
 //     v.number("speed", speed, "m/s", 0.0, 1.0, "Torso speed v_T (eq. 2, 4, 6).");
 //     v.integer("steps", steps, 1, 100, "...");
+//     v.integer("rate", rate, "Hz", 10, 1000, "...");   // integer with a unit
 //     v.flag("enabled", enabled, "...");
 //     v.choice("mode", mode, kModeNames, "...");      // enum class, names indexed by value
 //     v.numbers("home", home, "rad", -3.2, 3.2, "..."); // std::array<double, N>
+//     v.text("urdf", urdf, "...");                      // std::string, must not be empty
 //     v.section("head", head, "...");                   // nested section
 //   }
 //
@@ -63,19 +65,31 @@ class BoundsChecker {
   }
   template <class Int>
   void integer(std::string_view name, const Int& value, long long min, long long max,
-               std::string_view /*doc*/) {
-    check(join_path(prefix_, name), static_cast<double>(value), "", static_cast<double>(min),
+               std::string_view doc) {
+    integer(name, value, "", min, max, doc);
+  }
+  template <class Int>
+  void integer(std::string_view name, const Int& value, std::string_view unit, long long min,
+               long long max, std::string_view /*doc*/) {
+    check(join_path(prefix_, name), static_cast<double>(value), unit, static_cast<double>(min),
           static_cast<double>(max));
   }
   void flag(std::string_view, const bool&, std::string_view) {}
+  // An empty text is never a useful setting (a path, a name): report it rather than guess.
+  void text(std::string_view name, const std::string& value, std::string_view /*doc*/) {
+    if (value.empty()) out_.push_back({join_path(prefix_, name), "must not be empty"});
+  }
   template <class E>
   void choice(std::string_view name, const E& value, std::span<const std::string_view> names,
               std::string_view) {
     const auto index = static_cast<std::size_t>(value);
     if (index >= names.size()) {
-      out_.push_back({join_path(prefix_, name), "enum value " + std::to_string(index) +
-                                                    " has no name (expected one of " +
-                                                    std::to_string(names.size()) + ")"});
+      std::string message = "enum value ";
+      message += std::to_string(index);
+      message += " has no name (expected one of ";
+      message += std::to_string(names.size());
+      message += ")";
+      out_.push_back({join_path(prefix_, name), std::move(message)});
     }
   }
   template <std::size_t N>
@@ -96,16 +110,25 @@ class BoundsChecker {
  private:
   void check(const std::string& path, double value, std::string_view unit, double min,
              double max) {
-    const std::string u = unit.empty() ? "" : " " + std::string(unit);
     if (!std::isfinite(value)) {
       out_.push_back({path, "value is not finite"});
     } else if (value < min) {
-      out_.push_back({path, format_number(value) + u + " is below the minimum " +
-                                format_number(min) + u});
+      out_.push_back(
+          {path, with_unit(value, unit) + " is below the minimum " + with_unit(min, unit)});
     } else if (value > max) {
-      out_.push_back({path, format_number(value) + u + " is above the maximum " +
-                                format_number(max) + u});
+      out_.push_back(
+          {path, with_unit(value, unit) + " is above the maximum " + with_unit(max, unit)});
     }
+  }
+  // Strings here grow by appending: GCC 12 at -O3 warns falsely (-Wrestrict, an error with
+  // -Werror) on "literal" + std::string temporaries.
+  static std::string with_unit(double x, std::string_view unit) {
+    std::string text = format_number(x);
+    if (!unit.empty()) {
+      text += ' ';
+      text += unit;
+    }
+    return text;
   }
 
   std::vector<Problem>& out_;

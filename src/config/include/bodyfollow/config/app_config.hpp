@@ -1,0 +1,23 @@
+#pragma once
+// The whole configuration of the bodyfollow program: one section per subsystem.
+//
+// Adding a section is two lines: a member here (a struct with describe(), see
+// bodyfollow/core/config_schema.hpp) and one v.section line below (plus its #include).
+// The loader, `bodyfollow config show`, the reference docs and validate() pick it up; then
+// regenerate the committed files (tests/config tells how when they drift):
+//   bodyfollow config show --defaults > config/default.yaml
+//   bodyfollow config doc > docs/configuration.md
+#include "bodyfollow/config/robot_config.hpp"
+
+namespace bodyfollow::config {
+
+struct AppConfig {
+  RobotConfig robot;
+
+  template <class V>
+  void describe(V& v) {
+    v.section("robot", robot, "Robot model and control loop.");
+  }
+};
+
+}  // namespace bodyfollow::config

@@ -1,0 +1,38 @@
+#pragma once
+// Reads a session log back, recovering every complete, intact record and saying where and
+// why reading stopped (a cut-off tail after a crash is expected; corruption is reported).
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace bodyfollow::eval {
+
+struct LogRecord {
+  std::uint16_t type = 0;
+  std::vector<std::uint8_t> payload;
+};
+
+enum class LogEnd {
+  clean,           // the file ends exactly after a complete record
+  truncated,       // the last record is incomplete (the writer was killed mid-record)
+  corrupt_record,  // a record's CRC or length field is wrong: nothing after it is trusted
+};
+
+struct LogContents {
+  std::uint32_t format_version = 0;
+  std::string meta_json;
+  std::vector<LogRecord> records;
+  LogEnd end = LogEnd::clean;
+  std::uint64_t file_bytes = 0;
+  std::uint64_t recovered_bytes = 0;  // header + intact records
+  std::string end_detail;             // human-readable: where reading stopped and why
+};
+
+// Throws std::runtime_error naming the file when it is not a bodyfollow log at all (missing,
+// wrong magic, unknown version, damaged header).
+[[nodiscard]] LogContents read_log(const std::filesystem::path& path);
+
+[[nodiscard]] const char* to_string(LogEnd end);
+
+}  // namespace bodyfollow::eval
