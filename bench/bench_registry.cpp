@@ -6,6 +6,7 @@ void add_bench_commands(CLI::App& bench) {
   bench.require_subcommand(1);
   // Each benchmark adds itself here: add_<name>(bench);
   add_kinematics_bench(bench);
+  add_log_bench(bench);
 }
 
 }  // namespace bodyfollow::bench

@@ -84,13 +84,10 @@ TEST(LogReader, EveryTruncationPointRecoversTheCompletePrefix) {
     }
   }
   std::ifstream in(path, std::ios::binary);
-  const std::vector<char> full((std::istreambuf_iterator<char>(in)), {});
+  const std::vector<std::uint8_t> full((std::istreambuf_iterator<char>(in)), {});
   const std::size_t header_end = record_ends.front() - (kRecordHeaderBytes + payload_for(0).size());
-  const fs::path cut = fresh_path("cut.bflog");
   for (std::size_t size = header_end; size <= full.size(); ++size) {
-    std::ofstream(cut, std::ios::binary | std::ios::trunc)
-        .write(full.data(), static_cast<std::streamsize>(size));
-    const LogContents log = read_log(cut);
+    const LogContents log = parse_log({full.data(), size}, "cut");
     const auto complete = static_cast<std::size_t>(
         std::upper_bound(record_ends.begin(), record_ends.end(), size) - record_ends.begin());
     ASSERT_EQ(log.records.size(), complete) << "cut at " << size;
@@ -112,15 +109,12 @@ TEST(LogReader, ACorruptedRecordIsNeverAccepted) {
     }
   }
   std::ifstream in(path, std::ios::binary);
-  const std::vector<char> full((std::istreambuf_iterator<char>(in)), {});
-  const fs::path damaged = fresh_path("damaged.bflog");
+  const std::vector<std::uint8_t> full((std::istreambuf_iterator<char>(in)), {});
   // Flip one bit anywhere inside records 4..9: reading stops before the damaged record.
   for (std::uint64_t byte = record_ends[3]; byte < full.size(); byte += 3) {
-    std::vector<char> copy = full;
-    copy[byte] = static_cast<char>(copy[byte] ^ 0x10);
-    std::ofstream(damaged, std::ios::binary | std::ios::trunc)
-        .write(copy.data(), static_cast<std::streamsize>(copy.size()));
-    const LogContents log = read_log(damaged);
+    std::vector<std::uint8_t> copy = full;
+    copy[byte] = static_cast<std::uint8_t>(copy[byte] ^ 0x10);
+    const LogContents log = parse_log(copy, "damaged");
     const auto damaged_record = static_cast<std::size_t>(
         std::upper_bound(record_ends.begin(), record_ends.end(), byte) - record_ends.begin());
     EXPECT_LE(log.records.size(), damaged_record) << "flip at " << byte;

@@ -68,13 +68,17 @@ LogFile::~LogFile() {
 bool LogFile::append(std::uint16_t type, std::span<const std::uint8_t> payload) {
   if (payload.size() > kMaxRecordPayload) return false;
   std::uint8_t head[kRecordHeaderBytes];
-  put_u32(head, static_cast<std::uint32_t>(payload.size()));
-  put_u16(head + 4, type);
-  put_u16(head + 6, 0);
-  put_u32(head + 8, record_crc(type, payload));
+  encode_record_header(type, payload, head);
   iovec iov[2] = {{head, sizeof head}, {const_cast<std::uint8_t*>(payload.data()), payload.size()}};
   if (!write_fully(fd_, iov, payload.empty() ? 1 : 2)) return false;
   bytes_ += sizeof head + payload.size();
+  return true;
+}
+
+bool LogFile::append_encoded(std::span<const std::uint8_t> records) {
+  iovec iov{const_cast<std::uint8_t*>(records.data()), records.size()};
+  if (!write_fully(fd_, &iov, 1)) return false;
+  bytes_ += records.size();
   return true;
 }
 

@@ -26,7 +26,11 @@ LogContents read_log(const std::filesystem::path& path) {
   if (!in) throw std::runtime_error("cannot open session log '" + path.string() + "'");
   const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
                                         std::istreambuf_iterator<char>());
-  const std::string where = "session log '" + path.string() + "'";
+  return parse_log(bytes, path.string());
+}
+
+LogContents parse_log(std::span<const std::uint8_t> bytes, std::string_view name) {
+  const std::string where = "session log '" + std::string(name) + "'";
   if (bytes.size() < 16 || std::memcmp(bytes.data(), kLogMagic.data(), kLogMagic.size()) != 0) {
     throw std::runtime_error(where + " is not a bodyfollow log (bad magic)");
   }

@@ -8,5 +8,6 @@ namespace bodyfollow::bench {
 void add_bench_commands(CLI::App& bench);
 
 void add_kinematics_bench(CLI::App& bench);  // bench_kinematics.cpp
+void add_log_bench(CLI::App& bench);         // bench_log.cpp
 
 }  // namespace bodyfollow::bench

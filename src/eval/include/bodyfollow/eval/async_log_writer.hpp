@@ -1,8 +1,8 @@
 #pragma once
 // Writing the session log without ever blocking the control loop: the loop copies each record
 // into a bounded single-producer/single-consumer ring (no lock, no allocation, no system call
-// on the fast path), and a writer thread drains the ring into the LogFile. A full ring drops
-// the record and counts it; the count is reported, never silent.
+// on the fast path), and a writer thread polls the ring and drains it into the LogFile. A full ring
+// drops the record and counts it; the count is reported, never silent.
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
@@ -37,6 +37,8 @@ class AsyncLogWriter {
   // Blocks until every accepted record is in the file (for tests and orderly shutdown).
   void flush();
   [[nodiscard]] AsyncLogStats stats() const;
+  // CPU time the writer thread has used so far (Linux thread CPU clock), for benchmarks.
+  [[nodiscard]] double writer_cpu_seconds() const;
 
  private:
   struct Slot {
@@ -49,6 +51,7 @@ class AsyncLogWriter {
   std::size_t slot_bytes_;
   std::vector<Slot> slots_;
   std::vector<std::uint8_t> storage_;  // slots × slot_bytes
+  std::vector<std::uint8_t> batch_;    // the writer thread's framing buffer
   // head_: next slot the producer fills; tail_: next slot the consumer drains. Monotonic.
   alignas(64) std::atomic<std::uint64_t> head_{0};
   alignas(64) std::atomic<std::uint64_t> tail_{0};
@@ -56,8 +59,6 @@ class AsyncLogWriter {
   std::atomic<std::uint64_t> written_{0};
   std::atomic<std::uint64_t> write_errors_{0};
   std::atomic<bool> stop_{false};
-  std::atomic<std::uint64_t> signal_{
-      0};  // bumped on every push and on stop; the writer waits on it
   std::thread thread_;
 };
 

@@ -21,6 +21,9 @@ class LogFile {
   // Appends one record; returns false (and keeps the file usable) if the write failed, e.g.
   // disk full. Payloads above kMaxRecordPayload are refused.
   [[nodiscard]] bool append(std::uint16_t type, std::span<const std::uint8_t> payload);
+  // Appends already framed records (encode_record_header + payload, back to back) in one
+  // write; used by the asynchronous writer to batch. Returns false if the write failed.
+  [[nodiscard]] bool append_encoded(std::span<const std::uint8_t> records);
   // Flushes to stable storage (fsync); not needed for crash safety against kill -9.
   void sync();
 

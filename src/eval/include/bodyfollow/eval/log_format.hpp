@@ -51,4 +51,13 @@ inline void put_u32(std::uint8_t* out, std::uint32_t v) {
   return crc32(payload, crc32(t));
 }
 
+// Writes the 12-byte record header for `payload` into `out`.
+inline void encode_record_header(std::uint16_t type, std::span<const std::uint8_t> payload,
+                                 std::uint8_t* out) {
+  put_u32(out, static_cast<std::uint32_t>(payload.size()));
+  put_u16(out + 4, type);
+  put_u16(out + 6, 0);
+  put_u32(out + 8, record_crc(type, payload));
+}
+
 }  // namespace bodyfollow::eval

@@ -3,7 +3,9 @@
 // why reading stopped (a cut-off tail after a crash is expected; corruption is reported).
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace bodyfollow::eval {
@@ -32,6 +34,8 @@ struct LogContents {
 // Throws std::runtime_error naming the file when it is not a bodyfollow log at all (missing,
 // wrong magic, unknown version, damaged header).
 [[nodiscard]] LogContents read_log(const std::filesystem::path& path);
+// The same, on bytes already in memory; `name` is used in error messages.
+[[nodiscard]] LogContents parse_log(std::span<const std::uint8_t> bytes, std::string_view name);
 
 [[nodiscard]] const char* to_string(LogEnd end);
 
