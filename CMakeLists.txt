@@ -25,6 +25,7 @@ add_subdirectory(src/core)
 add_subdirectory(src/config)
 add_subdirectory(src/kinematics)
 add_subdirectory(src/eval)
+add_subdirectory(src/sim)
 add_subdirectory(bench)
 add_subdirectory(apps/bodyfollow)
 

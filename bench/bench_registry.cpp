@@ -7,6 +7,8 @@ void add_bench_commands(CLI::App& bench) {
   // Each benchmark adds itself here: add_<name>(bench);
   add_kinematics_bench(bench);
   add_log_bench(bench);
+  add_sim_bench(bench);
+  add_controller_bench(bench);
 }
 
 }  // namespace bodyfollow::bench

@@ -7,6 +7,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(rapidcheck REQUIRED)
+find_package(mujoco REQUIRED)
 # Debian ships NLopt's C target and its C++ target under the same package name; the plain
 # find_package(NLopt) finds the C one. Point at the nlopt_cxx config for NLopt::nlopt_cxx.
 find_package(NLopt REQUIRED CONFIG NO_DEFAULT_PATH

@@ -12,3 +12,224 @@ robot:
   # Rate of the control loop: how often operator input is turned into robot commands.
   # integer, Hz, 10 .. 1000
   control_rate: 100
+
+# Baseline hybrid interface and coupled egocentric control (docs/controller.md).
+controller:
+  # Headset -> head pan/tilt (Algorithm 1, line 5).
+  head:
+    # Downward offset: tilt = headset elevation - pitch_offset, so a level headset looks 30 deg down
+    # into the manipulation workspace (paper: 30 deg; public baseline: 0.52 rad).
+    # number, rad, 0.0 .. 1.0
+    pitch_offset: 0.52
+
+    # Lowest pan target (turned right). Public baseline -1.24 rad: the URDF limit -1.309 less the
+    # 0.07 rad soft-limit margin. Also theta_p bound of eq. 3.
+    # number, rad, -1.309 .. 0.0
+    pan_min: -1.24
+
+    # Highest pan target (turned left). Public baseline 1.24 rad (URDF 1.309 - 0.07).
+    # number, rad, 0.0 .. 1.309
+    pan_max: 1.24
+
+    # Lowest tilt target (looking down). Public baseline -0.98 rad (URDF -1.047 + 0.07). The lower
+    # theta_t bound of eq. 2.
+    # number, rad, -1.0472 .. 0.0
+    tilt_min: -0.98
+
+    # Highest tilt target (looking up). Public baseline 0.72 rad (URDF 0.785 - 0.07). The upper
+    # theta_t bound of eq. 2.
+    # number, rad, 0.0 .. 0.7854
+    tilt_max: 0.72
+
+    # First-order low-pass on the pan/tilt targets; 0 turns it off (the paper describes no filter).
+    # number, s, 0.0 .. 2.0
+    filter_time_constant: 0.0
+
+  # Arm clutch, homing and gripper (Algorithm 1, lines 6-12).
+  arms:
+    # End-effector displacement per metre of controller displacement since the clutch engaged
+    # (public baseline: 1, target = EE at activation + controller displacement).
+    # number, 0.1 .. 10.0
+    translation_scale: 1.0
+
+    # The target orientation also follows the controller's rotation since activation (relative, like
+    # the translation); false holds the orientation latched at activation.
+    # true/false
+    follow_rotation: true
+
+    # The target rides with the torso (moves up by the torso's travel since activation), as the
+    # public baseline's IK chain from torso_lift_link does; false keeps it fixed in base_footprint.
+    # true/false
+    target_follows_torso: true
+
+    # Joint goal of the menu button, arm_{side}_1..7 (TIAGo++ final 'home' tuck motion of PAL's
+    # motions file; both arms take the same values).
+    # 7 numbers, rad, each -3.1416 .. 3.927
+    home: [-1.1, 1.4679, 2.714, 1.7095, -1.5708, 1.3898, 0.0]
+
+    # Homing ends (arm paused) when every joint is this close to its home value (TIAGo's arm
+    # trajectory goal tolerance 0.02 rad).
+    # number, rad, 0.001 .. 0.5
+    home_tolerance: 0.02
+
+    # Homing ends (arm paused, reported) after this long even if not home (PAL's home motion takes
+    # 4.5 s; not in the paper).
+    # number, s, 0.5 .. 120.0
+    home_timeout: 10.0
+
+  # Torso steps (baseline) and speed v_T (eqs. 2, 4, 6).
+  torso:
+    # Torso speed v_T of eqs. 2, 4 and 6 (the paper gives no number; TIAGo's torso_lift_joint
+    # velocity limit, 0.07 m/s, is the bound and the default).
+    # number, m/s, 0.001 .. 0.07
+    speed: 0.07
+
+    # Baseline: torso travel per right-touchpad up/down press (paper: 0.05 m).
+    # number, m, 0.001 .. 0.35
+    step: 0.05
+
+    # Lowest torso target: below it only upward motion is commanded (public baseline guard 0.07 m,
+    # keeping the arms clear of the base).
+    # number, m, 0.0 .. 0.35
+    min_position: 0.07
+
+    # Highest torso target (torso_lift_joint upper limit 0.35 m).
+    # number, m, 0.0 .. 0.35
+    max_position: 0.35
+
+  # Base speeds per speed mode (touchpad, eqs. 3, 5).
+  base:
+    # Base translation speed in fast mode: touchpad, and v_x, v_y of eq. 5 (public baseline 0.10
+    # m/s; the paper gives v_x, v_y no number). Omni base limit 1.0.
+    # number, m/s, 0.0 .. 1.0
+    translation_speed_fast: 0.1
+
+    # Base translation speed in slow mode, near obstacles (public baseline 0.03 m/s).
+    # number, m/s, 0.0 .. 1.0
+    translation_speed_slow: 0.03
+
+    # Base rotation speed in fast mode: touchpad, and alpha_M * omega_b of eq. 3 (public baseline
+    # 0.31 rad/s). TIAGo++ omni limit 1.396 rad/s.
+    # number, rad/s, 0.0 .. 1.396
+    rotation_speed_fast: 0.31
+
+    # Base rotation speed in slow mode (public baseline 0.11 rad/s).
+    # number, rad/s, 0.0 .. 1.396
+    rotation_speed_slow: 0.11
+
+  # Touchpad press detection (Algorithm 1, lines 13-15).
+  touchpad:
+    # An axis counts only when the pad is pressed and |axis| exceeds this (public baseline 0.1).
+    # number, 0.0 .. 0.9
+    dead_zone: 0.1
+
+    # One axis wins over the other when it exceeds it by this much (public baseline 0.2, right pad:
+    # torso vs rotation). On the left pad, neither winning means a diagonal.
+    # number, 0.0 .. 1.0
+    dominance: 0.2
+
+  # Head -> torso and base rotation (eqs. 2-3).
+  perception_coupling:
+    # lambda_theta of eqs. 2-3: a threshold sits at this fraction of the head range's bound in its
+    # direction (paper: 0.5).
+    # number, 0.05 .. 1.0
+    activation_ratio: 0.5
+
+    # Tilt from which the eq. 2 thresholds are measured: thresholds at tilt_center + lambda (bound -
+    # tilt_center). Paper: 0 (eq. 2 as written). With the 0.52 rad pitch offset a level headset maps
+    # to tilt -0.52, past the lower threshold -0.49; -0.52 measures from the level gaze instead
+    # (docs/controller.md).
+    # number, rad, -1.0472 .. 0.7854
+    tilt_center: 0.0
+
+    # Once eq. 2 fires it stays on until the tilt is this far back inside its threshold (paper:
+    # none, 0).
+    # number, rad, 0.0 .. 0.5
+    tilt_hysteresis: 0.0
+
+    # Hysteresis band of eq. 3 (paper: none, 0).
+    # number, rad, 0.0 .. 0.5
+    pan_hysteresis: 0.0
+
+  # End effectors -> torso and base translation (eqs. 4-5): the control region.
+  manipulation_coupling:
+    # Below it an active end effector drives the base backward (eq. 5). Not in the paper; 0.10 m in
+    # base_footprint, just behind the home grasp frames (x 0.17), i.e. a hand pulled in against the
+    # body.
+    # number, m, -1.0 .. 1.5
+    x_min: 0.1
+
+    # Above it the base drives forward (eq. 5). Not in the paper; 0.60 m, about 0.64 m ahead of the
+    # shoulders (x -0.036) of arms that reach 0.6-0.8 m: near full extension, before the arm
+    # straightens into a singularity.
+    # number, m, -1.0 .. 1.5
+    x_max: 0.6
+
+    # Below it the base drives right (eq. 5). Not in the paper; -0.50 m, about 0.31 m outboard of
+    # the right shoulder (y -0.19).
+    # number, m, -1.5 .. 1.5
+    y_min: -0.5
+
+    # Above it the base drives left (eq. 5). Not in the paper; 0.50 m, about 0.31 m outboard of the
+    # left shoulder (y 0.19).
+    # number, m, -1.5 .. 1.5
+    y_max: 0.5
+
+    # Below it the torso lowers (eq. 4). Not in the paper; 0.50 m above the floor, about 0.35 m
+    # below the shoulders at torso 0.15 (z 0.845): low shelves.
+    # number, m, 0.0 .. 2.0
+    z_min: 0.5
+
+    # Above it the torso rises (eq. 4). Not in the paper; 1.00 m, about 0.15 m above the shoulders
+    # at torso 0.15: upper shelves. Tables (0.7-0.8 m) sit inside.
+    # number, m, 0.0 .. 2.0
+    z_max: 1.0
+
+    # Once a boundary of eqs. 4-5 fires it stays on until the end effector is this far back inside
+    # (paper: none, 0).
+    # number, m, 0.0 .. 0.2
+    hysteresis: 0.0
+
+    # End-effector position the rules read: this tick's target (default: pushing a hand beyond reach
+    # still moves the body) or the measured pose.
+    # one of: target, measured
+    signal: target
+
+  # Per-channel mode: baseline, coupled or both.
+  modes:
+    # Torso height: right touchpad up/down (baseline), head tilt and end-effector height (coupled,
+    # eqs. 2, 4, 6), or coupled with the touchpad overriding while pressed (both). Default coupled:
+    # Table I, coupled egocentric column.
+    # one of: baseline, coupled, both
+    torso: coupled
+
+    # Base rotation: right touchpad left/right (baseline) or head pan (coupled, eq. 3).
+    # one of: baseline, coupled, both
+    base_rotation: coupled
+
+    # Base vx: left touchpad (baseline) or end-effector x against the workspace region (coupled,
+    # eqs. 5, 7).
+    # one of: baseline, coupled, both
+    base_forward_backward: coupled
+
+    # Base vy: left touchpad (baseline) or end-effector y against the workspace region (coupled,
+    # eqs. 5, 7).
+    # one of: baseline, coupled, both
+    base_sideways: coupled
+
+  # Input acceptance: what is rejected with a safe hold.
+  input:
+    # A quaternion is rejected when |norm - 1| exceeds this. XR runtimes deliver floats normalised
+    # to about 1e-7; 1e-3 admits round-off, not corruption.
+    # number, 1e-09 .. 0.1
+    quaternion_tolerance: 0.001
+
+    # Largest |value| accepted in any position, angle or touchpad field (time excepted): far beyond
+    # anything physical, small enough that no sum overflows.
+    # number, 1.0 .. 1e+12
+    max_magnitude: 1e+06
+
+    # Longest time step integrated at once (torso target, head filter); a longer gap, e.g. after a
+    # stall, is integrated as this and reported.
+    # number, s, 0.001 .. 10.0
+    max_time_step: 0.1

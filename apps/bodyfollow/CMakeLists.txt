@@ -4,9 +4,11 @@ add_executable(bodyfollow
   data_paths.cpp
   cmd_demo.cpp
   cmd_robot.cpp
-  cmd_config.cpp)
+  cmd_config.cpp
+  cmd_sim.cpp
+  cmd_explain.cpp)
 target_link_libraries(bodyfollow PRIVATE
-  bodyfollow::core bodyfollow::config bodyfollow::kinematics bodyfollow_bench
+  bodyfollow::core bodyfollow::config bodyfollow::kinematics bodyfollow::sim bodyfollow_bench
   CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(bodyfollow PRIVATE BODYFOLLOW_SOURCE_DIR="${BODYFOLLOW_SOURCE_DIR}"
                                               BODYFOLLOW_VERSION="${PROJECT_VERSION}")

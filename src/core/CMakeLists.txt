@@ -2,5 +2,16 @@
 # session step. Eigen only (checked at the top level).
 bodyfollow_module(core
   SOURCES
-    src/placeholder.cpp
+    src/arm_clutch.cpp
+    src/base_channel.cpp
+    src/controller.cpp
+    src/coupling_choice.cpp
+    src/head_mapping.cpp
+    src/input_check.cpp
+    src/manipulation_coupling.cpp
+    src/mapping_table.cpp
+    src/names.cpp
+    src/perception_coupling.cpp
+    src/torso_channel.cpp
+    src/touchpad.cpp
   DEPENDS Eigen3::Eigen)

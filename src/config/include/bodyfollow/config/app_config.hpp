@@ -8,15 +8,19 @@
 //   bodyfollow config show --defaults > config/default.yaml
 //   bodyfollow config doc > docs/configuration.md
 #include "bodyfollow/config/robot_config.hpp"
+#include "bodyfollow/core/controller_config.hpp"
 
 namespace bodyfollow::config {
 
 struct AppConfig {
   RobotConfig robot;
+  core::ControllerConfig controller;
 
   template <class V>
   void describe(V& v) {
     v.section("robot", robot, "Robot model and control loop.");
+    v.section("controller", controller,
+              "Baseline hybrid interface and coupled egocentric control (docs/controller.md).");
   }
 };
 

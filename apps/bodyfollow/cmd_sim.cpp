@@ -1,0 +1,147 @@
+// `bodyfollow sim`: run the simulated robot in a study scene headless (hold the home pose or a
+// scripted motion until the controller drives it), write head-camera snapshots, and
+// regenerate the robot and scene MJCF from their sources.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+#include "bodyfollow/sim/mujoco_robot.hpp"
+#include "bodyfollow/sim/png_writer.hpp"
+#include "bodyfollow/sim/realtime_pacer.hpp"
+#include "bodyfollow/sim/robot_mjcf.hpp"
+#include "bodyfollow/sim/scene_description.hpp"
+#include "bodyfollow/sim/scene_mjcf.hpp"
+#include "commands.hpp"
+#include "data_paths.hpp"
+
+namespace bodyfollow::app {
+namespace {
+
+struct SimOptions {
+  std::string scene = "training";
+  std::string motion = "hold";
+  bool realtime = false;
+  double seconds = 5.0;
+  double control_period = 0.01;
+  double physics_timestep = 0.002;
+  std::uint64_t seed = 1;
+  std::string snapshot;
+  double head_pan = 0.0;
+  double head_tilt = 0.0;
+  std::string write_robot_mjcf;
+  bool write_scenes = false;
+};
+
+void write_text(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+  std::printf("wrote %s\n", path.string().c_str());
+}
+
+// A scripted motion for trying the simulator before the controller drives it: the base
+// drives a slow square-ish loop, the torso rises, the head pans.
+void scripted_motion(sim::MujocoRobot& robot, double t) {
+  core::BaseTwistCommand twist;
+  twist.vx = 0.1 * std::sin(0.5 * t);
+  twist.vy = 0.1 * std::cos(0.5 * t);
+  robot.send_base_twist(twist);
+  core::JointTargets targets;
+  core::JointStates now;
+  robot.read_joint_states(now);
+  targets.position = now.position;
+  targets.position[core::port_joint::torso] = 0.15 + 0.1 * std::sin(0.3 * t);
+  targets.position[core::port_joint::head_pan] = 0.5 * std::sin(0.4 * t);
+  robot.send_joint_targets(targets);
+}
+
+void run_sim(const SimOptions& o) {
+  const std::filesystem::path root = data_dir();
+  if (!o.write_robot_mjcf.empty()) {
+    write_text(o.write_robot_mjcf, sim::generate_robot_mjcf(sim::robot_urdf_path(root)));
+  }
+  if (o.write_scenes) {
+    for (const char* name : sim::kSceneNames) {
+      const auto scene = sim::load_scene_description(sim::scene_yaml_path(root, name));
+      write_text(sim::scene_mjcf_path(root, name), sim::generate_scene_mjcf(scene));
+    }
+  }
+  if (!o.write_robot_mjcf.empty() || o.write_scenes) return;
+
+  const auto scene = sim::load_scene_description(sim::scene_yaml_path(root, o.scene));
+  sim::SimConfig config;
+  config.physics_timestep = o.physics_timestep;
+  config.seed = o.seed;
+  config.initial_base = scene.robot_start;
+  sim::MujocoRobot robot(sim::scene_mjcf_path(root, o.scene), config);
+
+  sim::RealtimePacer pacer;
+  double worst_lag = 0.0;
+  const long ticks = std::lround(o.seconds / o.control_period);
+  core::JointStates hold;
+  robot.read_joint_states(hold);
+  hold.position[core::port_joint::head_pan] = o.head_pan;
+  hold.position[core::port_joint::head_tilt] = o.head_tilt;
+  for (long k = 0; k < ticks; ++k) {
+    if (o.motion == "scripted") {
+      scripted_motion(robot, robot.time());
+    } else {
+      core::JointTargets targets;
+      targets.position = hold.position;
+      robot.send_joint_targets(targets);
+      robot.send_base_twist({});
+    }
+    robot.advance(o.control_period);
+    if (o.realtime) worst_lag = std::max(worst_lag, pacer.wait_until(robot.time()));
+  }
+  core::BaseOdometryState odom;
+  robot.read_odometry(odom);
+  std::printf("scene %s: %.3f s simulated, base at (%.3f, %.3f, %.3f rad)%s\n", o.scene.c_str(),
+              robot.time(), odom.x, odom.y, odom.yaw,
+              o.realtime ? (", worst lag " + std::to_string(worst_lag) + " s").c_str() : "");
+  if (!o.snapshot.empty()) {
+    core::RgbImage image;
+    if (robot.read_head_camera(image) != core::PortStatus::ok) {
+      throw std::runtime_error("head camera unavailable: " + robot.camera_error());
+    }
+    sim::write_png(o.snapshot, image);
+    std::printf("wrote %s (%dx%d, %s)\n", o.snapshot.c_str(), image.width, image.height,
+                robot.camera_backend().c_str());
+  }
+}
+
+}  // namespace
+
+void add_sim_command(CLI::App& app) {
+  auto options = std::make_shared<SimOptions>();
+  auto* cmd = app.add_subcommand("sim", "Run the MuJoCo robot in a study scene, headless");
+  cmd->add_option("--scene", options->scene, "training|collecting|organizing|transferring|cleaning")
+      ->capture_default_str();
+  cmd->add_option("--motion", options->motion,
+                  "hold (home pose) or scripted (the controller is not wired in yet)")
+      ->check(CLI::IsMember({"hold", "scripted"}))
+      ->capture_default_str();
+  cmd->add_flag("--realtime", options->realtime,
+                "Pace to the wall clock (else as fast as possible)");
+  cmd->add_option("--seconds", options->seconds, "Simulated time, s")->capture_default_str();
+  cmd->add_option("--control-period", options->control_period, "Controller tick, s")
+      ->capture_default_str();
+  cmd->add_option("--physics-timestep", options->physics_timestep, "MuJoCo step, s")
+      ->capture_default_str();
+  cmd->add_option("--seed", options->seed, "Seed of the simulation")->capture_default_str();
+  cmd->add_option("--snapshot", options->snapshot, "Write the head-camera view as PNG at the end");
+  cmd->add_option("--head-pan", options->head_pan, "Head pan held in the hold motion, rad")
+      ->capture_default_str();
+  cmd->add_option("--head-tilt", options->head_tilt,
+                  "Head tilt held in the hold motion, rad (negative looks down)")
+      ->capture_default_str();
+  cmd->add_option("--write-robot-mjcf", options->write_robot_mjcf,
+                  "Regenerate the robot MJCF from the URDF into this file, then exit");
+  cmd->add_flag("--write-scenes", options->write_scenes,
+                "Regenerate models/scenes/*.xml from their YAML descriptions, then exit");
+  cmd->callback([options] { run_sim(*options); });
+}
+
+}  // namespace bodyfollow::app

@@ -1,0 +1,17 @@
+bodyfollow_test(sim_tests
+  SOURCES
+    mujoco_robot_test.cpp
+    robot_mjcf_test.cpp
+    scene_test.cpp
+  DEPENDS bodyfollow::sim mujoco::mujoco)
+
+# The head camera, once per GL back end (each process can hold only one of them).
+bodyfollow_test(sim_camera_tests SOURCES head_camera_test.cpp DEPENDS bodyfollow::sim)
+add_executable(sim_camera_osmesa_tests head_camera_test.cpp)
+target_link_libraries(sim_camera_osmesa_tests PRIVATE bodyfollow_test_support bodyfollow::sim
+                                                      GTest::gtest GTest::gtest_main)
+target_compile_definitions(sim_camera_osmesa_tests PRIVATE
+                           BODYFOLLOW_SOURCE_DIR="${BODYFOLLOW_SOURCE_DIR}")
+bodyfollow_apply_flags(sim_camera_osmesa_tests)
+gtest_discover_tests(sim_camera_osmesa_tests TEST_SUFFIX .osmesa DISCOVERY_TIMEOUT 60
+                     PROPERTIES ENVIRONMENT BODYFOLLOW_GL=osmesa)
