@@ -9,6 +9,7 @@ void add_bench_commands(CLI::App& bench) {
   add_log_bench(bench);
   add_sim_bench(bench);
   add_controller_bench(bench);
+  add_display_bench(bench);
 }
 
 }  // namespace bodyfollow::bench

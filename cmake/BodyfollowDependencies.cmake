@@ -26,3 +26,8 @@ target_include_directories(bodyfollow_urdfdom SYSTEM INTERFACE ${urdfdom_INCLUDE
 add_library(bodyfollow_kdl INTERFACE)
 target_link_libraries(bodyfollow_kdl INTERFACE ${orocos_kdl_LIBRARIES})
 target_include_directories(bodyfollow_kdl SYSTEM INTERFACE ${orocos_kdl_INCLUDE_DIRS})
+
+# The operator display (src/gui): Cairo for drawing, libturbojpeg for streaming frames.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)

@@ -14,9 +14,9 @@ packages=(
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
   # simulation and headless rendering (MuJoCo 2.2.2's CMake config needs qhull)
-  libmujoco-dev libqhull-dev libegl-dev libgl-dev libosmesa6-dev
+  libmujoco-dev libqhull-dev libegl-dev libgl-dev libosmesa6-dev zlib1g-dev
   # operator display, encoders, desktop window
-  libcairo2-dev libturbojpeg0-dev libsdl2-dev ffmpeg xvfb
+  libcairo2-dev libfontconfig-dev fonts-dejavu-core libturbojpeg0-dev libsdl2-dev ffmpeg xvfb
 )
 
 missing=()
