@@ -31,22 +31,6 @@ std::string code(std::string_view text) {
   return out;
 }
 
-std::string default_text(const SchemaField& field) {
-  switch (field.kind) {
-    case FieldKind::text:
-      return detail::yaml_quoted(field.values.front());
-    case FieldKind::numbers: {
-      std::string text = "[";
-      for (std::size_t i = 0; i < field.values.size(); ++i) {
-        text += (i > 0 ? ", " : "") + field.values[i];
-      }
-      return text + "]";
-    }
-    default:
-      return field.values.empty() ? "" : field.values.front();
-  }
-}
-
 void write_table(std::string& out, const SchemaField& section) {
   bool has_keys = false;
   for (const SchemaField& field : section.fields) {
@@ -57,7 +41,7 @@ void write_table(std::string& out, const SchemaField& section) {
       has_keys = true;
     }
     out += "| " + code(field.path) + " | " + cell(kind_text(field)) + " | " + cell(field.unit) +
-           " | " + code(default_text(field)) + " | " + cell(bounds_text(field)) + " | " +
+           " | " + code(detail::yaml_value(field)) + " | " + cell(bounds_text(field)) + " | " +
            cell(field.doc) + " |\n";
   }
   if (has_keys) out += "\n";

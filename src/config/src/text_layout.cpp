@@ -65,4 +65,23 @@ std::string yaml_quoted(std::string_view text) {
   return out + "\"";
 }
 
+// A field's value as it stands after `key: ` in YAML (also the Markdown default column).
+std::string yaml_value(const SchemaField& field) {
+  switch (field.kind) {
+    case FieldKind::text:
+      return yaml_quoted(field.values.front());
+    case FieldKind::numbers: {
+      std::string text = "[";
+      for (std::size_t i = 0; i < field.values.size(); ++i) {
+        text += (i > 0 ? ", " : "") + field.values[i];
+      }
+      return text + "]";
+    }
+    case FieldKind::section:
+      return "";
+    default:
+      return field.values.front();
+  }
+}
+
 }  // namespace bodyfollow::config::detail

@@ -4,6 +4,8 @@
 #include <string_view>
 #include <vector>
 
+#include "bodyfollow/config/schema.hpp"
+
 namespace bodyfollow::config::detail {
 
 // Splits text into lines of at most `width` characters at spaces (a longer word gets its own
@@ -12,5 +14,8 @@ namespace bodyfollow::config::detail {
 
 // A YAML double-quoted scalar holding exactly `text`.
 [[nodiscard]] std::string yaml_quoted(std::string_view text);
+
+// A field's value as written after `key: ` (sections: empty).
+[[nodiscard]] std::string yaml_value(const SchemaField& field);
 
 }  // namespace bodyfollow::config::detail

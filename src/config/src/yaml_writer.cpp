@@ -25,24 +25,6 @@ std::string summary(const SchemaField& field) {
   return text;
 }
 
-std::string value_text(const SchemaField& field) {
-  switch (field.kind) {
-    case FieldKind::text:
-      return detail::yaml_quoted(field.values.front());
-    case FieldKind::numbers: {
-      std::string text = "[";
-      for (std::size_t i = 0; i < field.values.size(); ++i) {
-        text += (i > 0 ? ", " : "") + field.values[i];
-      }
-      return text + "]";
-    }
-    case FieldKind::section:
-      return "";
-    default:
-      return field.values.front();
-  }
-}
-
 void write_section(std::string& out, const SchemaField& section, const std::string& indent) {
   bool first = true;
   for (const SchemaField& field : section.fields) {
@@ -59,7 +41,7 @@ void write_section(std::string& out, const SchemaField& section, const std::stri
       continue;
     }
     write_comment(out, indent, summary(field));
-    out += indent + field.name + ": " + value_text(field) + "\n";
+    out += indent + field.name + ": " + detail::yaml_value(field) + "\n";
   }
 }
 
