@@ -165,7 +165,7 @@ struct YamlDocument::Impl {
   Frame make_frame(std::string path, int line, const YAML::Node& map) {
     Frame frame{std::move(path), line, {}, {}};
     for (auto it = map.begin(); it != map.end(); ++it) {
-      const YAML::Node& key = it->first;
+      const YAML::Node key = it->first;  // a copy: `it->` yields a temporary pair
       const int key_line = line_of(key);
       if (!key.IsScalar()) {
         report(frame.path, key_line, "a key must be plain text, got " + describe_node(key));
