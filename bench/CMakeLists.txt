@@ -9,13 +9,14 @@ bodyfollow_apply_flags(bodyfollow_kdl_reference)
 add_library(bodyfollow_bench
   bench_registry.cpp
   bench_kinematics.cpp
-  bench_log.cpp
   bench_sim.cpp
+  bench_ik.cpp
+  bench_log.cpp
   bench_controller.cpp
   bench_display.cpp)
 target_include_directories(bodyfollow_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bodyfollow_bench
   PUBLIC CLI11::CLI11
-  PRIVATE bodyfollow::core bodyfollow::kinematics bodyfollow::eval bodyfollow::gui bodyfollow::sim bodyfollow_kdl_reference nlohmann_json::nlohmann_json)
+  PRIVATE bodyfollow::core bodyfollow::config bodyfollow::kinematics bodyfollow::eval bodyfollow::gui bodyfollow::sim bodyfollow_kdl_reference nlohmann_json::nlohmann_json)
 target_compile_definitions(bodyfollow_bench PRIVATE BODYFOLLOW_SOURCE_DIR="${BODYFOLLOW_SOURCE_DIR}")
 bodyfollow_apply_flags(bodyfollow_bench)

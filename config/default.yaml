@@ -233,3 +233,91 @@ controller:
     # stall, is integrated as this and reported.
     # number, s, 0.001 .. 10.0
     max_time_step: 0.1
+
+# Arm inverse kinematics: one-shot search and teleoperation tracking (docs/ik.md).
+ik:
+  # Which solution a one-shot solve returns: the first found (speed), or, searching the whole
+  # budget, the closest to the seed (distance) or the best conditioned (manipulability). TRAC-IK's
+  # default: speed.
+  # one of: speed, distance, manipulability
+  solve_type: speed
+
+  # One-shot search: damped least squares with random restarts, interleaved with NLopt SLSQP runs
+  # (interleaved), or either alone.
+  # one of: interleaved, dls_only, slsqp_only
+  strategy: interleaved
+
+  # A pose is reached when both the position error norm (m) and the rotation error angle (rad) are
+  # at most this (TRAC-IK's default eps 1e-5, there per component).
+  # number, m or rad, 1e-09 .. 0.01
+  tolerance: 1e-05
+
+  # Metres of position error one radian of orientation error counts as, when a target cannot be
+  # reached exactly (closest feasible configuration) and in the search's steps.
+  # number, m/rad, 0.01 .. 10.0
+  orientation_weight: 0.2
+
+  # Wall-clock budget of a one-shot solve when the caller supplies a clock (TRAC-IK default 5 ms).
+  # number, s, 1e-05 .. 10.0
+  timeout: 0.005
+
+  # Iteration budget of a one-shot solve (forward kinematics + Jacobian evaluations; about 1 us
+  # each, so the default is about the timeout): with it alone, results are reproducible bit for bit.
+  # integer, 1 .. 100000000
+  max_iterations: 5000
+
+  # A damped least squares attempt that has not converged after this many iterations is abandoned
+  # for a random restart.
+  # integer, 2 .. 10000
+  iterations_per_attempt: 40
+
+  # Interleaved strategy: after this many failed damped least squares attempts, one SLSQP run from a
+  # random start.
+  # integer, 1 .. 1000
+  dls_attempts_per_slsqp: 32
+
+  # Evaluations (forward kinematics + Jacobian) of one SLSQP run.
+  # integer, 2 .. 100000
+  slsqp_evaluations: 60
+
+  # Seed of the solver's own random restarts; every solve starts from it, so the same inputs give
+  # the same output.
+  # integer, 0 .. 2147483647
+  seed: 1
+
+  # Teleoperation tracking (IkSolver::track).
+  teleop:
+    # Per-step joint change is at most velocity_scale x the URDF velocity limit x dt (1: the joint's
+    # own limit).
+    # number, 0.01 .. 1.0
+    velocity_scale: 1.0
+
+    # A tracking solution whose joint-space change (Euclidean norm) exceeds this is rejected and the
+    # current joints are held (public baseline: pi/3).
+    # number, rad, 0.001 .. 3.1416
+    max_joint_jump: 1.0471975511965976
+
+    # Tracking keeps revolute joints this far inside their limits (MoveIt Servo's default joint
+    # limit margin, 0.1 rad).
+    # number, rad, 0.0 .. 0.5
+    limit_margin: 0.1
+
+    # Tracking keeps prismatic joints (torso lift) this far inside their limits (TIAGo's torso_eps,
+    # 0.02 m).
+    # number, m, 0.0 .. 0.1
+    prismatic_limit_margin: 0.02
+
+    # While the target moves, the joints drift toward mid-range in the null space of the pose, by
+    # this fraction of one step's motion at a limit (0 at mid-range): it keeps the arm away from
+    # limits and from postures that cannot follow; 0 disables it.
+    # number, 0.0 .. 1.0
+    posture_gain: 0.3
+
+    # Iteration budget of one tracking step (forward kinematics + Jacobian evaluations); from the
+    # previous solution a reachable target takes 2-4.
+    # integer, 1 .. 10000
+    max_iterations: 60
+
+    # Wall-clock bound of one tracking step, when the caller supplies a clock.
+    # number, s, 1e-05 .. 0.1
+    timeout: 0.001

@@ -8,5 +8,5 @@ bodyfollow_module(config
     src/text_layout.cpp
     src/yaml_writer.cpp
     src/markdown_reference.cpp
-  DEPENDS bodyfollow::core
+  DEPENDS bodyfollow::core bodyfollow::kinematics
   PRIVATE_DEPENDS yaml-cpp)

@@ -5,4 +5,5 @@ bodyfollow_test(kinematics_tests
     jacobian_test.cpp
     kdl_agreement_test.cpp
     allocation_test.cpp
+    ik_random_test.cpp ik_pose_error_test.cpp ik_solver_test.cpp ik_teleop_test.cpp ik_allocation_test.cpp
   DEPENDS bodyfollow::kinematics bodyfollow_kdl_reference)

@@ -9,18 +9,22 @@
 //   bodyfollow config doc > docs/configuration.md
 #include "bodyfollow/config/robot_config.hpp"
 #include "bodyfollow/core/controller_config.hpp"
+#include "bodyfollow/kinematics/ik_config.hpp"
 
 namespace bodyfollow::config {
 
 struct AppConfig {
   RobotConfig robot;
   core::ControllerConfig controller;
+  kinematics::IkConfig ik;
 
   template <class V>
   void describe(V& v) {
     v.section("robot", robot, "Robot model and control loop.");
     v.section("controller", controller,
               "Baseline hybrid interface and coupled egocentric control (docs/controller.md).");
+    v.section("ik", ik,
+              "Arm inverse kinematics: one-shot search and teleoperation tracking (docs/ik.md).");
   }
 };
 

@@ -1,0 +1,75 @@
+#pragma once
+// Arm inverse kinematics on the project's own FK and Jacobian (docs/ik.md).
+//
+// One solver per chain (per arm). Two entry points:
+//  - solve(): a one-shot solve from a seed, searching the whole joint box with random
+//    restarts of damped least squares interleaved with SLSQP runs, and returning a solution
+//    by solve type (speed / distance / manipulability), TRAC-IK's interface.
+//  - track(): one teleoperation step from the current joints: toward the nearest solution
+//    (damped least squares from the current joints, least-norm in units of each joint's
+//    speed limit, inside the limits less a margin), no joint faster than its velocity limit
+//    (all slowed alike when one would be), never a jump; an unreachable target gives the
+//    closest such configuration and a status saying so.
+//
+// Deterministic: the same inputs, configuration and seed give bitwise-identical results (the
+// restarts come from the solver's own generator, reseeded on every solve; only a wall-clock
+// budget makes results depend on the machine). No allocation after construction except one
+// malloc inside NLopt per SLSQP run (strategy interleaved or slsqp_only; never in track()).
+// Instances share nothing: two solvers may run on two threads; one solver is one thread's.
+#include "bodyfollow/kinematics/chain.hpp"
+#include "bodyfollow/kinematics/ik_box.hpp"
+#include "bodyfollow/kinematics/ik_config.hpp"
+#include "bodyfollow/kinematics/ik_dls.hpp"
+#include "bodyfollow/kinematics/ik_random.hpp"
+#include "bodyfollow/kinematics/ik_result.hpp"
+#include "bodyfollow/kinematics/ik_slsqp.hpp"
+
+namespace bodyfollow::kinematics {
+
+class IkSolver {
+ public:
+  // Throws std::invalid_argument if the configuration is out of bounds (with every problem)
+  // or the chain has no joints.
+  explicit IkSolver(Chain chain, const IkConfig& config = {});
+
+  // Joints reaching X_RG (goal pose of the tip in the chain's root frame) from `seed`.
+  // q is always within the joint limits; status solved or not_found (q = the closest found).
+  [[nodiscard]] IkResult solve(const Pose& X_RG, const JointVector& seed, const IkBudget& budget);
+  // The budget of config().timeout / max_iterations, with the caller's clock (or none).
+  [[nodiscard]] IkResult solve(const Pose& X_RG, const JointVector& seed, IkClock clock = {});
+
+  // One tracking step of dt seconds from the current joints q_current.
+  [[nodiscard]] IkResult track(const Pose& X_RG, const JointVector& q_current, double dt,
+                               const IkBudget& budget);
+  [[nodiscard]] IkResult track(const Pose& X_RG, const JointVector& q_current, double dt,
+                               IkClock clock = {});
+
+  [[nodiscard]] const Chain& chain() const { return chain_; }
+  [[nodiscard]] const IkConfig& config() const { return config_; }
+  // The box of one-shot solves: the joint limits (continuous joints: ±∞).
+  [[nodiscard]] const IkBox& limits_box() const { return limits_; }
+  // Where a tracking step from q_current may go: the limits less their margins (a joint
+  // already inside a margin may stay or move inward) ∩ one step of dt at the velocity limit.
+  // False when q_current is more than one step outside its limits (nothing is safe).
+  [[nodiscard]] bool tracking_box(const JointVector& q_current, double dt, IkBox& box) const;
+
+ private:
+  void random_configuration(JointVector& q);
+  // After a run of dls_ ending at q: does the one-step bound (not a limit) hold a joint back?
+  [[nodiscard]] bool held_by_step(const JointVector& q, const IkBox& step_box,
+                                  const JointVector& start) const;
+  void finish(IkResult& result, const PoseError& error) const;
+
+  Chain chain_;
+  IkConfig config_;
+  IkBox limits_;
+  JointVector sample_lower_, sample_upper_;  // restart range (finite)
+  JointVector margin_;                       // tracking margin per joint
+  JointVector max_speed_;                    // velocity limit × scale per joint (∞: none)
+  JointVector speed_scale_;                  // velocity limit per joint (1 where none)
+  IkDls dls_;
+  IkSlsqp slsqp_;
+  IkRandom random_;
+};
+
+}  // namespace bodyfollow::kinematics
