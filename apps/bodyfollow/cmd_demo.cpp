@@ -1,60 +1,194 @@
-// `bodyfollow demo`: the main job. Until the simulator lands this is a kinematics demo:
-// it sweeps both arms from the home pose towards an outstretched reach and reports FK and
-// manipulability along the way, writing a JSON summary.
+// `bodyfollow demo`: the main job. The simulated TIAGo++ does a study task under coupled
+// egocentric control, driven by a scripted operator through the same OperatorInput a headset
+// gives; headless, with a progress line. Writes the operator's view (MP4 and a few PNGs) and
+// a metrics summary (JSON) into --out, and names the folder at the end.
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "bodyfollow/kinematics/named_chains.hpp"
+#include "bodyfollow/config/yaml_reader.hpp"
+#include "bodyfollow/core/names.hpp"
+#include "bodyfollow/gui/display_renderer.hpp"
+#include "bodyfollow/gui/mp4_writer.hpp"
+#include "bodyfollow/gui/session_snapshot.hpp"
+#include "bodyfollow/session/scripted_operator.hpp"
+#include "bodyfollow/session/session.hpp"
+#include "bodyfollow/sim/mujoco_robot.hpp"
+#include "bodyfollow/sim/scene_description.hpp"
 #include "commands.hpp"
 #include "data_paths.hpp"
+#include "drive_time.hpp"
+#include "scene_task.hpp"
 
 namespace bodyfollow::app {
 namespace {
 
 struct DemoOptions {
+  std::string scene = "organizing";
   std::string out = "out/demo";
-  int steps = 11;
+  std::string config;
+  double max_seconds = 120.0;
+  double fps = 15.0;
+  bool video = true;
+  bool trace = false;
+  std::uint64_t seed = 1;
 };
 
-// Facts §6: TIAGo++ home (torso 0.15, the same values on both arms) and "reach_max".
-constexpr std::array<double, 8> kHome{0.15, -1.1, 1.4679, 2.714, 1.7095, -1.5708, 1.3898, 0.0};
-constexpr std::array<double, 8> kReach{0.35, 0.9008, -1.08, 1.1101, 0.2261, -1.7002, 0.6149, 0.0};
+// Twice a second with --trace: the right hand's measured and target pose, the body, IK.
+void print_trace(const session::SessionTick& tick, session::OperatorPhase phase) {
+  const std::size_t right = core::index(core::Side::right);
+  const core::Vec3& ee = tick.robot.arms[right].X_B_EE.p;
+  const core::Vec3& target = tick.step.commands.arms[right].X_B_EE_target.p;
+  const std::string_view ik = kinematics::to_string(tick.ik[right].status);
+  std::fprintf(stderr,
+               "  t %6.2f %-9s ee (%.3f %.3f %.3f) target (%.3f %.3f %.3f) torso %.3f "
+               "base (%.3f %.3f %.3f) twist (%.2f %.2f %.2f) ik %.*s\n",
+               tick.t, session::kOperatorPhaseNames[static_cast<std::size_t>(phase)].data(), ee.x,
+               ee.y, ee.z, target.x, target.y, target.z, tick.robot.torso, tick.robot.odometry.x,
+               tick.robot.odometry.y, tick.robot.odometry.yaw, tick.sent.twist.vx,
+               tick.sent.twist.vy, tick.sent.twist.wz, static_cast<int>(ik.size()), ik.data());
+}
+
+double wall_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// The phases after which the demo keeps a still of the operator's view.
+bool keep_still(session::OperatorPhase phase) {
+  using P = session::OperatorPhase;
+  return phase == P::pre_grasp || phase == P::lift || phase == P::insert || phase == P::done ||
+         phase == P::failed;
+}
 
 void run_demo(const DemoOptions& o) {
+  const double wall_start = wall_seconds();
+  const std::filesystem::path root = data_dir();
+  config::AppConfig config =
+      o.config.empty() ? config::AppConfig{} : config::load<config::AppConfig>(o.config);
+  config.controller.modes = core::all_channels(core::ChannelMode::coupled);
+
+  const auto scene = sim::load_scene_description(sim::scene_yaml_path(root, o.scene));
+  sim::SimConfig sim_config;
+  sim_config.seed = o.seed;
+  sim_config.initial_base = scene.robot_start;
+  sim::MujocoRobot robot(sim::scene_mjcf_path(root, o.scene), sim_config);
   const auto model = kinematics::RobotModel::from_urdf_file(default_urdf());
-  nlohmann::json summary{{"robot", model.name()}, {"steps", o.steps}};
-  std::printf("bodyfollow demo (kinematics): both arms from home to reach_max, %d steps\n",
-              o.steps);
-  std::printf("%5s  %-6s %28s %10s\n", "s", "arm", "grasp frame in base [m]", "condition");
-  for (const char* side : {"left", "right"}) {
-    const auto chain = kinematics::named_chain(model, std::string(side) + "_body");
-    nlohmann::json samples = nlohmann::json::array();
-    for (int k = 0; k < o.steps; ++k) {
-      const double s = o.steps > 1 ? static_cast<double>(k) / (o.steps - 1) : 0.0;
-      kinematics::JointVector q(chain.dof());
-      for (int i = 0; i < chain.dof(); ++i) {
-        const auto j = static_cast<std::size_t>(i);
-        q[i] = (1.0 - s) * kHome[j] + s * kReach[j];
-      }
-      kinematics::Pose X;
-      kinematics::Jacobian J;
-      chain.forward_and_jacobian(q, X, J);
-      const auto m = kinematics::manipulability(J);
-      const Eigen::Vector3d p = X.translation();
-      std::printf("%5.2f  %-6s %9.4f %9.4f %9.4f %10.2f\n", s, side, p.x(), p.y(), p.z(),
-                  m.condition);
-      samples.push_back({{"s", s}, {"position_m", {p.x(), p.y(), p.z()}},
-                         {"condition", m.condition}, {"yoshikawa", m.yoshikawa}});
-    }
-    summary[side] = samples;
-  }
+  session::Session loop(config, model, robot);
+  const SceneTask task = first_task(scene, robot.model());
+  session::ScriptedOperatorConfig operator_config;
+  const core::ManipulationCouplingConfig& region = config.controller.manipulation_coupling;
+  operator_config.region_x_min = region.x_min;
+  operator_config.region_x_max = region.x_max;
+  operator_config.region_y_min = region.y_min;
+  operator_config.region_y_max = region.y_max;
+  operator_config.region_z_min = region.z_min;
+  operator_config.region_z_max = region.z_max;
+  // Out of a shelf first; from an open table straight up and across.
+  operator_config.retreat_distance = task.covered ? 0.12 : 0.0;
+  operator_config.lift_height = task.covered ? 0.04 : 0.10;
+  session::ScriptedOperator operator_(operator_config, task.p_W_start, task.p_W_place);
+
   std::filesystem::create_directories(o.out);
-  const auto path = std::filesystem::path(o.out) / "summary.json";
-  std::ofstream(path) << summary.dump(2) << "\n";
-  std::printf("wrote %s\n", path.string().c_str());
+  const std::filesystem::path out(o.out);
+  gui::DisplayRenderer renderer;
+  gui::SessionSnapshotBuilder builder(model);
+  gui::DisplaySnapshot snapshot;
+  std::unique_ptr<gui::Mp4Writer> video;
+  if (o.video) {
+    gui::Mp4Options mp4;
+    mp4.frames_per_second = o.fps;
+    video = std::make_unique<gui::Mp4Writer>(out / "operator_view.mp4", mp4);
+  }
+  core::RgbImage camera;
+  core::LaserScan front, rear;
+  std::printf("bodyfollow demo: scene %s, coupled control, scripted operator moving the %s\n",
+              o.scene.c_str(), task.object.c_str());
+
+  DriveTime drive;
+  nlohmann::json phases = nlohmann::json::array();
+  std::vector<std::string> stills;
+  std::map<std::string, int> ik_statuses;
+  session::OperatorPhase phase = operator_.phase();
+  double next_frame = 0.0;
+  const double start = loop.time();
+  while (!operator_.finished() && loop.time() - start < o.max_seconds) {
+    session::OperatorView view;
+    view.t = loop.time();
+    view.robot = loop.observe();
+    view.p_W_object = object_position(task, robot.data());
+    const core::OperatorInput input = operator_.act(view);
+    const session::SessionTick& tick = loop.tick(input, core::Perception{});
+    drive.add(tick.step.explanation, loop.period());
+    for (const auto& ik : tick.ik) {
+      if (ik.solved_this_tick) ++ik_statuses[std::string(kinematics::to_string(ik.status))];
+    }
+
+    if (o.trace && std::lround(tick.t * 100) % 50 == 0) print_trace(tick, operator_.phase());
+    const bool phase_changed = operator_.phase() != phase;
+    if (tick.t >= next_frame || phase_changed) {
+      if (robot.read_head_camera(camera) == core::PortStatus::ok) {
+        snapshot.camera.width = camera.width;
+        snapshot.camera.height = camera.height;
+        snapshot.camera.rgb = camera.rgb;
+      }
+      builder.fill(tick.robot, tick.step, tick.perception, config.controller, snapshot);
+      if (robot.read_laser(core::LaserId::front, front) != core::PortStatus::unavailable &&
+          robot.read_laser(core::LaserId::rear, rear) != core::PortStatus::unavailable) {
+        builder.set_lasers(front, rear, 3.0, snapshot);
+      }
+      snapshot.task_elapsed_s = tick.t - start;
+      ++snapshot.sequence;
+      const gui::FrameView frame = renderer.render(snapshot);
+      if (video && tick.t >= next_frame) {
+        if (!video->write(frame)) throw std::runtime_error("video: " + video->error());
+        next_frame += 1.0 / o.fps;
+      }
+    }
+    if (phase_changed) {
+      phase = operator_.phase();
+      const std::string name(session::kOperatorPhaseNames[static_cast<std::size_t>(phase)]);
+      phases.push_back({{"phase", name}, {"t_s", tick.t - start}});
+      std::fprintf(stderr, "  %6.1f s  %-10s (wall %.0f s)\n", tick.t - start, name.c_str(),
+                   wall_seconds() - wall_start);
+      if (keep_still(phase)) {
+        const auto png = out / ("view_" + std::to_string(stills.size() + 1) + "_" + name + ".png");
+        renderer.write_png(png);
+        stills.push_back(png.filename().string());
+      }
+    }
+  }
+  if (video) video->close();
+  const core::Vec3 p_end = object_position(task, robot.data());
+  const bool placed = in_target(task, p_end);
+  const bool completed = operator_.phase() == session::OperatorPhase::done && placed;
+  nlohmann::json summary{
+      {"scene", o.scene},
+      {"interface", "coupled"},
+      {"object", task.object},
+      {"completed", completed},
+      {"object_in_target", placed},
+      {"operator_result", session::kOperatorPhaseNames[static_cast<std::size_t>(phase)]},
+      {"task_time_s", loop.time() - start},
+      {"object_final_position_m", {p_end.x, p_end.y, p_end.z}},
+      {"phases", phases},
+      {"coupled_drive_time_s", drive.coupled_json()},
+      {"touchpad_drive_time_s", drive.touchpad_json()},
+      {"ik_statuses", ik_statuses},
+      {"seed", o.seed},
+      {"video", o.video ? nlohmann::json("operator_view.mp4") : nlohmann::json(nullptr)},
+      {"stills", stills},
+      {"wall_time_s", wall_seconds() - wall_start}};
+  std::ofstream(out / "summary.json") << summary.dump(2) << "\n";
+  std::printf("task %s in %.1f s of simulated time (%.1f s wall); object %s its target\n",
+              completed ? "completed" : "NOT completed", loop.time() - start,
+              wall_seconds() - wall_start, placed ? "in" : "not in");
+  std::printf("coupled control drove: %s\n", drive.coupled_json().dump().c_str());
+  std::printf("results in %s/ (operator_view.mp4, %zu PNGs, summary.json)\n", o.out.c_str(),
+              stills.size());
 }
 
 }  // namespace
@@ -62,11 +196,27 @@ void run_demo(const DemoOptions& o) {
 void add_demo_command(CLI::App& app) {
   auto options = std::make_shared<DemoOptions>();
   auto* demo = app.add_subcommand(
-      "demo", "The main job: a short demonstration that writes its results to --out");
-  demo->add_option("--out", options->out, "Output folder")->capture_default_str();
-  demo->add_option("--steps", options->steps, "Samples along the motion")
-      ->check(CLI::Range(1, 1000))
+      "demo",
+      "The main job: the simulated robot does a study task under coupled control, driven by a "
+      "scripted operator; writes the operator's view (MP4, PNGs) and a metrics summary");
+  demo->add_option("--scene", options->scene, "Study scene (models/scenes/)")
+      ->check(CLI::IsMember({"training", "collecting", "organizing", "transferring"}))
       ->capture_default_str();
+  demo->add_option("--out", options->out, "Output folder")->capture_default_str();
+  demo->add_option("--config", options->config,
+                   "Configuration YAML (as config/default.yaml); channel modes are set to "
+                   "coupled")
+      ->check(CLI::ExistingFile);
+  demo->add_option("--max-seconds", options->max_seconds, "Simulated time limit, s")
+      ->check(CLI::Range(1.0, 3600.0))
+      ->capture_default_str();
+  demo->add_option("--fps", options->fps, "Frames per second of the video")
+      ->check(CLI::Range(1.0, 60.0))
+      ->capture_default_str();
+  demo->add_flag("!--no-video", options->video, "Skip the MP4 (PNGs and summary only)");
+  demo->add_option("--seed", options->seed, "Seed of the simulation")->capture_default_str();
+  demo->add_flag("--trace", options->trace,
+                 "Print the right hand, body and IK status twice a second (stderr)");
   demo->callback([options] { run_demo(*options); });
 }
 

@@ -14,6 +14,7 @@ bodyfollow_module(gui
     src/mp4_writer.cpp
     src/paint.cpp
     src/png_writer.cpp
+    src/session_snapshot.cpp
     src/view_geometry.cpp
   DEPENDS bodyfollow::core bodyfollow::kinematics Threads::Threads
   PRIVATE_DEPENDS PkgConfig::CAIRO PkgConfig::TURBOJPEG)

@@ -78,22 +78,26 @@ struct BaseTwistCommand {
   double vx = 0.0;  // m/s
   double vy = 0.0;  // m/s
   double wz = 0.0;  // rad/s
+  friend bool operator==(const BaseTwistCommand&, const BaseTwistCommand&) = default;
 };
 
 // Position targets for the torso, head and arms (kPortJointNames order; fingers ignored
 // here, see GripperTargets). The port moves towards them within each joint's velocity limit.
 struct JointTargets {
   PortJointArray position{};
+  friend bool operator==(const JointTargets&, const JointTargets&) = default;
 };
 
 // Per-gripper finger opening target (each finger, 0 closed … 0.045 m open) and force limit.
 struct GripperTarget {
   double finger_position = 0.0;  // m
   double max_force = 16.0;       // N per finger, at most the robot's own limit
+  friend bool operator==(const GripperTarget&, const GripperTarget&) = default;
 };
 struct GripperTargets {
   GripperTarget left;
   GripperTarget right;
+  friend bool operator==(const GripperTargets&, const GripperTargets&) = default;
 };
 
 // A planar laser scan, as sensor_msgs/LaserScan: ranges[i] is at angle_min + i·angle_increment

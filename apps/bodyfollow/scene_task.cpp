@@ -1,0 +1,67 @@
+#include "scene_task.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace bodyfollow::app {
+namespace {
+constexpr double kPlaceInset = 0.12;  // m inside the target region's edge
+}  // namespace
+
+SceneTask first_task(const sim::SceneDescription& scene, const mjModel& model) {
+  for (const sim::SceneObject& object : scene.objects) {
+    if (object.kind == sim::ObjectKind::cloth) continue;
+    SceneTask task;
+    task.object = object.name;
+    task.p_W_start = {object.position[0], object.position[1], object.position[2]};
+    for (const sim::TargetRegion& region : scene.targets) {
+      if (region.name == object.target) task.target = region;
+    }
+    if (task.target.name.empty()) {
+      throw std::runtime_error("scene " + scene.name + ": object " + object.name +
+                               " has no target region '" + object.target + "'");
+    }
+    // Where a person would put it: the point of the region's floor nearest the robot, a
+    // little inside its edge (not the far centre of a deep table).
+    double xy[2];
+    for (std::size_t k = 0; k < 2; ++k) {
+      const double inset = std::min(kPlaceInset, 0.5 * task.target.size[k]);
+      const double lo = task.target.center[k] - 0.5 * task.target.size[k] + inset;
+      const double hi = task.target.center[k] + 0.5 * task.target.size[k] - inset;
+      xy[k] = std::clamp(scene.robot_start[k], lo, hi);
+    }
+    task.p_W_place = {xy[0], xy[1], task.target.center[2] - 0.5 * task.target.size[2]};
+    task.height = sim::object_shape(object.kind).height;
+    for (const sim::FurnitureBox& box : scene.furniture) {
+      const bool over = std::abs(object.position[0] - box.center[0]) < 0.5 * box.size[0] &&
+                        std::abs(object.position[1] - box.center[1]) < 0.5 * box.size[1];
+      if (over && box.bottom > object.position[2] && box.bottom < object.position[2] + 0.5) {
+        task.covered = true;
+      }
+    }
+    task.body = mj_name2id(&model, mjOBJ_BODY, object.name.c_str());
+    if (task.body < 0) {
+      throw std::runtime_error("scene " + scene.name + ": no MuJoCo body named " + object.name);
+    }
+    return task;
+  }
+  throw std::runtime_error("scene " + scene.name + " has no object to move");
+}
+
+core::Vec3 object_position(const SceneTask& task, const mjData& data) {
+  const mjtNum* p = data.xpos + 3 * task.body;
+  return {p[0], p[1], p[2]};
+}
+
+bool in_target(const SceneTask& task, const core::Vec3& p_W_bottom) {
+  const sim::TargetRegion& region = task.target;
+  const double q[3] = {p_W_bottom.x, p_W_bottom.y, p_W_bottom.z + 0.5 * task.height};
+  for (int i = 0; i < 3; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (std::abs(q[i] - region.center[k]) > 0.5 * region.size[k]) return false;
+  }
+  return true;
+}
+
+}  // namespace bodyfollow::app

@@ -1,0 +1,27 @@
+#include "bodyfollow/session/arm_ik.hpp"
+
+#include "bodyfollow/core/eigen_conversions.hpp"
+#include "bodyfollow/kinematics/named_chains.hpp"
+
+namespace bodyfollow::session {
+
+ArmIk::ArmIk(const kinematics::RobotModel& model, core::Side side,
+             const kinematics::IkConfig& config)
+    : torso_chain_(model.chain("base_footprint", "torso_lift_link")),
+      solver_(
+          kinematics::named_chain(model, side == core::Side::left ? "left_grasp" : "right_grasp"),
+          config) {}
+
+kinematics::IkResult ArmIk::track(const core::Pose& X_B_EE_target, double torso,
+                                  const core::ArmJoints& q, double dt) {
+  kinematics::JointVector q_torso(1);
+  q_torso[0] = torso;
+  kinematics::Pose X_BT;
+  torso_chain_.forward(q_torso, X_BT);
+  const kinematics::Pose X_T_EE = X_BT.inverse(Eigen::Isometry) * core::to_isometry(X_B_EE_target);
+  kinematics::JointVector q_arm(static_cast<int>(core::kArmJointCount));
+  for (std::size_t i = 0; i < core::kArmJointCount; ++i) q_arm[static_cast<int>(i)] = q[i];
+  return solver_.track(X_T_EE, q_arm, dt);
+}
+
+}  // namespace bodyfollow::session

@@ -1,0 +1,111 @@
+// The session loop on the MuJoCo robot: an arm follows its controller from where it stands
+// (no jump on activation), the loop is deterministic for a seed, and a tick allocates
+// nothing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "allocation_counter.hpp"
+#include "bodyfollow/core/eigen_conversions.hpp"
+#include "session_rig.hpp"
+
+namespace bodyfollow::session {
+namespace {
+
+using testing::resting_operator;
+using testing::SessionRig;
+
+constexpr std::size_t kRight = core::index(core::Side::right);
+
+// Runs `seconds` of ticks with the same input.
+void hold(Session& loop, const core::OperatorInput& input, double seconds) {
+  const long ticks = std::lround(seconds / loop.period());
+  for (long k = 0; k < ticks; ++k) (void)loop.tick(input, core::Perception{});
+}
+
+double max_joint_change(const core::ArmJoints& a, const core::ArmJoints& b) {
+  double m = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]));
+  return m;
+}
+
+// The headset raised by the camera's pitch offset (0.52 rad), so the head tilt is 0: inside
+// eq. 2's thresholds, the torso holds still and only the arm moves.
+core::OperatorInput steady_operator() {
+  core::OperatorInput input = resting_operator();
+  input.headset.R_O_H =
+      core::to_quat(Eigen::Quaterniond(Eigen::AngleAxisd(-0.52, Eigen::Vector3d::UnitY())));
+  return input;
+}
+
+TEST(Session, ActivatingAnArmDoesNotMoveIt) {
+  SessionRig rig;
+  core::OperatorInput input = steady_operator();
+  hold(*rig.loop, input, 0.5);
+  const core::ArmJoints before = rig.loop->observe().arms[kRight].q;
+  input.hands[kRight].grip = true;
+  hold(*rig.loop, input, 0.05);
+  input.hands[kRight].grip = false;
+  hold(*rig.loop, input, 0.5);
+  EXPECT_EQ(rig.loop->last().step.commands.arms[kRight].mode, core::ArmMode::active);
+  EXPECT_LT(max_joint_change(rig.loop->observe().arms[kRight].q, before), 0.01);
+}
+
+TEST(Session, AnActiveArmFollowsItsControllerDisplacement) {
+  SessionRig rig;
+  core::OperatorInput input = steady_operator();
+  hold(*rig.loop, input, 0.3);
+  input.hands[kRight].grip = true;
+  hold(*rig.loop, input, 0.05);
+  input.hands[kRight].grip = false;
+  hold(*rig.loop, input, 0.2);
+  const Eigen::Vector3d start = core::to_eigen(rig.loop->observe().arms[kRight].X_B_EE.p);
+  // 10 cm forward and 5 cm up over one second, then hold.
+  const core::Vec3 c0 = input.hands[kRight].X_O_C.p;
+  for (int k = 1; k <= 100; ++k) {
+    input.hands[kRight].X_O_C.p = {c0.x + 0.1 * k / 100.0, c0.y, c0.z + 0.05 * k / 100.0};
+    (void)rig.loop->tick(input, core::Perception{});
+  }
+  hold(*rig.loop, input, 1.5);
+  const Eigen::Vector3d end = core::to_eigen(rig.loop->observe().arms[kRight].X_B_EE.p);
+  EXPECT_NEAR(end.x() - start.x(), 0.10, 0.01);
+  EXPECT_NEAR(end.y() - start.y(), 0.0, 0.01);
+  EXPECT_NEAR(end.z() - start.z(), 0.05, 0.01);
+  EXPECT_EQ(rig.loop->last().ik[kRight].status, kinematics::IkStatus::solved);
+}
+
+TEST(Session, OneSeedGivesOneTrajectory) {
+  const auto run = [] {
+    SessionRig rig;
+    core::OperatorInput input = steady_operator();
+    std::vector<PortCommands> sent;
+    for (int k = 0; k < 150; ++k) {
+      input.hands[kRight].grip = k == 10;
+      input.hands[kRight].X_O_C.p.x = 0.3 + (k > 20 ? 0.001 * (k - 20) : 0.0);
+      sent.push_back(rig.loop->tick(input, core::Perception{}).sent);
+    }
+    return sent;
+  };
+  const std::vector<PortCommands> a = run();
+  const std::vector<PortCommands> b = run();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_TRUE(a[k] == b[k]) << "tick " << k;
+}
+
+TEST(Session, ATickAllocatesNothing) {
+  SessionRig rig;
+  core::OperatorInput input = steady_operator();
+  input.hands[kRight].grip = true;
+  hold(*rig.loop, input, 0.05);
+  input.hands[kRight].grip = false;
+  hold(*rig.loop, input, 0.2);  // lasers and buffers sized by their first use
+  bodyfollow::testing::AllocationScope scope;
+  for (int k = 0; k < 50; ++k) {
+    input.hands[kRight].X_O_C.p.x += 0.001;
+    (void)rig.loop->tick(input, core::Perception{});
+  }
+  EXPECT_EQ(scope.allocations(), 0u);
+}
+
+}  // namespace
+}  // namespace bodyfollow::session
