@@ -25,6 +25,7 @@ add_subdirectory(src/core)
 add_subdirectory(src/config)
 add_subdirectory(src/kinematics)
 add_subdirectory(src/gui)
+add_subdirectory(src/stats)
 add_subdirectory(src/eval)
 add_subdirectory(src/sim)
 add_subdirectory(bench)
@@ -37,3 +38,6 @@ endif()
 
 # The core module is the pure real-time layer: it may link Eigen and nothing else.
 bodyfollow_check_links_only(bodyfollow_core ALLOWED Eigen3::Eigen)
+# The statistics module stays light: Eigen and header-only Boost.Math only.
+bodyfollow_check_links_only(bodyfollow_stats ALLOWED Eigen3::Eigen bodyfollow_boost_math
+                                                   $<LINK_ONLY:bodyfollow_boost_math>)

@@ -8,6 +8,9 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(rapidcheck REQUIRED)
 find_package(mujoco REQUIRED)
+# Boost.Math (libboost-math-dev) for the statistics module's distributions; header-only, so
+# no component is needed.
+find_package(Boost 1.74 REQUIRED)
 # Debian ships NLopt's C target and its C++ target under the same package name; the plain
 # find_package(NLopt) finds the C one. Point at the nlopt_cxx config for NLopt::nlopt_cxx.
 find_package(NLopt REQUIRED CONFIG NO_DEFAULT_PATH
@@ -31,3 +34,7 @@ target_include_directories(bodyfollow_kdl SYSTEM INTERFACE ${orocos_kdl_INCLUDE_
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
+
+# Boost's headers only, without the compiled libraries' targets (src/stats).
+add_library(bodyfollow_boost_math INTERFACE)
+target_link_libraries(bodyfollow_boost_math INTERFACE Boost::headers)
