@@ -1,5 +1,6 @@
 #include "reference_values.hpp"
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -35,6 +36,14 @@ std::map<std::string, double> load_reference() {
 }
 
 }  // namespace
+
+double relative_tolerance() {
+  static const double tolerance = [] {
+    const char* text = std::getenv("BODYFOLLOW_STATS_TOLERANCE");
+    return text != nullptr ? std::stod(text) : 1e-6;
+  }();
+  return tolerance;
+}
 
 double reference(const std::string& key) {
   static const std::map<std::string, double> values = load_reference();

@@ -9,7 +9,8 @@
 namespace bodyfollow::stats::testing {
 
 // Golden tolerance: relative, |actual - expected| <= 1e-6 |expected| (docs/statistics.md).
-inline constexpr double kRelativeTolerance = 1e-6;
+// BODYFOLLOW_STATS_TOLERANCE overrides it, e.g. 1e-15 to print every difference.
+[[nodiscard]] double relative_tolerance();
 
 // Value of key in reference_values.csv; a missing key fails the calling test (throws).
 [[nodiscard]] double reference(const std::string& key);
@@ -32,10 +33,10 @@ class DataFile {
 }  // namespace bodyfollow::stats::testing
 
 // EXPECT that actual is within the golden tolerance of the reference value `key`.
-#define EXPECT_MATCHES_R(actual, key)                                                   \
-  do {                                                                                  \
-    const double expected_ = ::bodyfollow::stats::testing::reference(key);              \
-    EXPECT_NEAR((actual), expected_,                                                    \
-                ::bodyfollow::stats::testing::kRelativeTolerance* std::fabs(expected_)) \
-        << "reference key " << (key);                                                   \
+#define EXPECT_MATCHES_R(actual, key)                                                      \
+  do {                                                                                     \
+    const double expected_ = ::bodyfollow::stats::testing::reference(key);                 \
+    EXPECT_NEAR((actual), expected_,                                                       \
+                ::bodyfollow::stats::testing::relative_tolerance() * std::fabs(expected_)) \
+        << "reference key " << (key);                                                      \
   } while (false)

@@ -58,10 +58,10 @@ struct Profile {
   double q = 0.0;  // r' H^-1 r at the GLS estimate
   VectorXd beta;
   MatrixXd xthx;  // X' H^-1 X
-  // d criterion / d theta times sigma_hat^2 / sigma_hat^2-free form (docs/statistics.md):
-  //   sum_g [n_g u_g - u_g^2 R_g^2 / sigma^2 - (REML) u_g^2 S_g' (X'H^-1X)^-1 S_g],
-  // u_g = 1 / (1 + n_g theta), R_g and S_g the group sums of residuals and of X's rows. Same
-  // sign as the derivative; zero at an interior optimum.
+  // d criterion / d theta, exactly (docs/statistics.md):
+  //   sum_g [n_g u_g - u_g^2 R_g^2 / sigma_hat^2 - (REML only) u_g^2 S_g' (X'H^-1X)^-1 S_g],
+  // u_g = 1 / (1 + n_g theta), R_g and S_g the group sums of residuals and of X's rows.
+  // Zero at an interior optimum.
   double slope = 0.0;
 };
 
