@@ -12,5 +12,6 @@ bodyfollow_module(stats
     src/nasa_tlx.cpp
     src/likert.cpp
     src/questionnaire_csv.cpp
+    src/questionnaire_analysis.cpp
   DEPENDS Eigen3::Eigen
   PRIVATE_DEPENDS bodyfollow_boost_math)

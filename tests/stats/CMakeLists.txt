@@ -7,4 +7,5 @@ bodyfollow_test(stats_tests
     nasa_tlx_test.cpp
     likert_test.cpp
     questionnaire_csv_test.cpp
+    questionnaire_analysis_test.cpp
   DEPENDS bodyfollow::stats)
