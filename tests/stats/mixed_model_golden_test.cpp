@@ -138,6 +138,10 @@ TEST(MixedModel, RejectsBadInput) {
   EXPECT_THROW((void)fit_random_intercept(random_intercept_data(y, {{"x1", x1}, {"x2", x2}}, g)),
                std::invalid_argument);
   EXPECT_THROW((void)random_intercept_data(y, {{"short", {1.0}}}, g), std::invalid_argument);
+  // One row per participant (e.g. a single cleaning trial each): not identifiable.
+  const std::vector<std::string> distinct{"a", "b", "c", "d", "e", "f"};
+  EXPECT_THROW((void)fit_random_intercept(random_intercept_data(y, {{"x1", x1}}, distinct)),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -177,6 +177,12 @@ void check(const MixedModelData& d) {
   for (const std::string& g : d.groups) ++sizes[g];
   if (sizes.size() < 2)
     throw std::invalid_argument("fit_random_intercept: needs at least two groups (participants)");
+  // One row per participant: the intercept variance and the residual variance cannot be told
+  // apart (H = (1 + theta) I, the profiled likelihood is flat in theta).
+  if (sizes.size() == static_cast<std::size_t>(n))
+    throw std::invalid_argument(
+        "fit_random_intercept: every participant has a single row, so the random intercept is "
+        "not identifiable; use repeated measures per participant or an ordinary regression");
   const Eigen::ColPivHouseholderQR<MatrixXd> qr(d.design);
   if (qr.rank() < k)
     throw std::invalid_argument("fit_random_intercept: the design has rank " +
