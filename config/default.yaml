@@ -321,3 +321,204 @@ ik:
     # Wall-clock bound of one tracking step, when the caller supplies a clock.
     # number, s, 1e-05 .. 0.1
     timeout: 0.001
+
+# Safety layer: watchdog, base damping, elbow and end-effector rules, joint limits, singularities
+# (docs/safety.md).
+safety:
+  # Operator-input watchdog on monotonic time.
+  watchdog:
+    # Operator input older than this (monotonic arrival time) is stale: base and torso velocities
+    # zero in the same tick, arms and head held (MoveIt Servo incoming_command_timeout 0.1 s; PAL
+    # twist_mux uses 0.5 s).
+    # number, s, 0.005 .. 1.0
+    timeout: 0.1
+
+  # Base speed mode by workspace area.
+  speed_mode:
+    # Once slow, the base centre must be this far inside the fast region to turn fast again (no
+    # flicker on the boundary; chosen, 5 cm).
+    # number, m, 0.0 .. 1.0
+    hysteresis: 0.05
+
+    # Fast mode when the scene defines no fast region (default false: slow, the conservative
+    # choice).
+    # true/false
+    fast_without_region: false
+
+  # Base damping toward laser obstacles and velocity caps.
+  base:
+    # Half the base footprint length along x; clearances are measured from this rectangle (TIAGo++
+    # omni collision box 0.717 m).
+    # number, m, 0.05 .. 2.0
+    half_length: 0.3585
+
+    # Half the base footprint width along y (omni collision box 0.497 m).
+    # number, m, 0.05 .. 2.0
+    half_width: 0.2485
+
+    # Clearance at which the velocity component toward a laser obstacle starts to be reduced (public
+    # baseline: motion toward an obstacle zeroed at 0.5 m).
+    # number, m, 0.01 .. 5.0
+    slow_distance: 0.5
+
+    # Clearance at and below which no velocity toward the obstacle is allowed; between stop and slow
+    # distance the component is scaled linearly (chosen: 0.15 m; the base arrives there already
+    # slowed to near zero, and from the 0.10 m/s fast speed the omni base's 1 m/s^2 deceleration
+    # needs 5 mm).
+    # number, m, 0.0 .. 5.0
+    stop_distance: 0.15
+
+    # Clearance below which the GUI shows the obstacle red (public baseline's inner warning ring,
+    # 0.55 m).
+    # number, m, 0.0 .. 5.0
+    warning_distance: 0.55
+
+    # A laser point within this distance of a point with a smaller clearance is taken as the same
+    # obstacle surface, and only each surface's nearest point constrains the motion, so the base can
+    # slide along a wall (chosen: 0.3 m, more than the spacing of scan points at the slow distance,
+    # less than a doorway).
+    # number, m, 0.0 .. 2.0
+    surface_radius: 0.3
+
+    # Cap on |vx| and |vy| of every base command (omni base limit 1.0 m/s).
+    # number, m/s, 0.0 .. 1.0
+    max_linear_speed: 1.0
+
+    # Cap on |wz| of every base command (TIAGo++ omni limit used by the base config, 1.396 rad/s).
+    # number, rad/s, 0.0 .. 2.09
+    max_angular_speed: 1.396
+
+  # Elbow proximity alert and arm hold.
+  elbows:
+    # An elbow closer than this to a furniture box (or, with use_laser, horizontally to a laser
+    # point) raises its alert and holds its arm (chosen: 8 cm; the paper gives no number).
+    # number, m, 0.0 .. 1.0
+    alert_distance: 0.08
+
+    # The alert clears only beyond alert_distance + hysteresis (no flicker).
+    # number, m, 0.0 .. 0.5
+    hysteresis: 0.03
+
+    # Also measure elbows against laser points (walls not in the scene description).
+    # true/false
+    use_laser: true
+
+  # End-effector motion toward furniture, and the base/torso motions it blocks.
+  end_effectors:
+    # An end effector below a furniture top and closer than this to its side may not move toward it
+    # (chosen: 5 cm, half the gripper's width).
+    # number, m, 0.0 .. 0.5
+    side_clearance: 0.05
+
+    # An end effector above a top and closer than this may not move down (chosen: 3 cm, low enough
+    # to wipe or place, above the fingertips).
+    # number, m, 0.0 .. 0.5
+    top_clearance: 0.03
+
+    # The base may not translate toward furniture while an end effector below its top is
+    # horizontally closer than this to it (chosen: 10 cm, one second of fast base motion).
+    # number, m, 0.0 .. 1.0
+    base_block_distance: 0.1
+
+    # The torso may not lower while an end effector above a top is closer than this to it (chosen: 5
+    # cm, under a second of torso travel at 0.07 m/s).
+    # number, m, 0.0 .. 1.0
+    torso_block_distance: 0.05
+
+    # A base axis direction is blocked when the unit direction toward the furniture has a component
+    # above this along it (0.2: within about 78 deg of the axis).
+    # number, 0.0 .. 1.0
+    direction_dead_band: 0.2
+
+  # Joint position margin, velocity and per-tick limits after IK.
+  joints:
+    # Lower position limit of arm joints 1..7 (TIAGo++ URDF, F/T wrist).
+    # 7 numbers, rad, each -6.3 .. 6.3
+    arm_lower: [-1.1781, -1.1781, -0.7854, -0.3927, -2.0944, -1.4137, -2.0944]
+
+    # Upper position limit of arm joints 1..7 (TIAGo++ URDF, F/T wrist).
+    # 7 numbers, rad, each -6.3 .. 6.3
+    arm_upper: [1.5708, 1.5708, 3.927, 2.3562, 2.0944, 1.4137, 2.0944]
+
+    # Velocity limit of arm joints 1..7 (TIAGo++ URDF).
+    # 7 numbers, rad/s, each 0.0 .. 10.0
+    arm_velocity: [1.95, 1.95, 2.35, 2.35, 1.95, 1.76, 1.76]
+
+    # Targets stay this far inside the limits of joints 1..7: MoveIt Servo's joint_limit_margin 0.1
+    # rad, except where PAL's home pose (arms.home) lies closer to a stop and would become
+    # unreachable: joint 1 (home 0.078 rad from its stop) 0.07 rad, PAL's soft-limit margin for
+    # joints 1-4, and joint 6 (home 0.024 rad from its F/T-limited stop) 0.02 rad, PAL's margin for
+    # joints 5-7.
+    # 7 numbers, rad, each 0.0 .. 0.5
+    arm_margin: [0.07, 0.1, 0.1, 0.1, 0.1, 0.02, 0.1]
+
+    # Largest change of any arm joint target in one tick, whatever the time step (chosen: 0.1 rad, 1
+    # rad/s at a 10 Hz loop; at 100 Hz the velocity limit binds).
+    # number, rad, 0.0 .. 1.0
+    arm_max_step: 0.1
+
+    # torso_lift_joint lower limit.
+    # number, m, -1.0 .. 1.0
+    torso_lower: 0.0
+
+    # torso_lift_joint upper limit.
+    # number, m, -1.0 .. 1.0
+    torso_upper: 0.35
+
+    # torso_lift_joint velocity limit (TIAGo++ URDF 0.07 m/s).
+    # number, m/s, 0.0 .. 1.0
+    torso_velocity: 0.07
+
+    # Torso targets stay this far inside its limits (PAL torso_eps 0.02 m).
+    # number, m, 0.0 .. 0.1
+    torso_margin: 0.02
+
+    # Largest torso target change in one tick (chosen: 1 cm; a 0.05 m baseline step is spread over
+    # ticks at the velocity limit).
+    # number, m, 0.0 .. 0.35
+    torso_max_step: 0.01
+
+    # Lower limit of head pan, tilt.
+    # 2 numbers, rad, each -3.2 .. 3.2
+    head_lower: [-1.309, -1.0472]
+
+    # Upper limit of head pan, tilt.
+    # 2 numbers, rad, each -3.2 .. 3.2
+    head_upper: [1.309, 0.7854]
+
+    # Velocity limit of head pan, tilt (TIAGo URDF 3.0 rad/s).
+    # 2 numbers, rad/s, each 0.0 .. 10.0
+    head_velocity: [3.0, 3.0]
+
+    # Head targets stay this far inside the limits (MoveIt Servo 0.1 rad).
+    # number, rad, 0.0 .. 0.5
+    head_margin: 0.1
+
+    # Largest head target change in one tick (chosen: 0.1 rad).
+    # number, rad, 0.0 .. 1.0
+    head_max_step: 0.1
+
+    # Finger target lower limit.
+    # number, m, 0.0 .. 0.1
+    finger_lower: 0.0
+
+    # Finger target upper limit (0.045 m fully open).
+    # number, m, 0.0 .. 0.1
+    finger_upper: 0.045
+
+    # Longest time step the velocity limits integrate over (a stall is not a licence for a large
+    # jump; the controller's input.max_time_step is 0.1 s).
+    # number, s, 0.001 .. 1.0
+    max_time_step: 0.1
+
+  # Arm slow-down and halt near singularities.
+  singularity:
+    # Above this condition number of the arm Jacobian the arm's joint steps are scaled down linearly
+    # (MoveIt Servo lower_singularity_threshold 17).
+    # number, 1.0 .. 1e+06
+    slow_condition: 17.0
+
+    # At and above this the arm halts, unless the step lowers the condition number (MoveIt Servo
+    # hard_stop_singularity_threshold 30).
+    # number, 1.0 .. 1e+06
+    halt_condition: 30.0

@@ -12,6 +12,11 @@ bodyfollow_module(core
     src/mapping_table.cpp
     src/names.cpp
     src/perception_coupling.cpp
+    src/safety_arms.cpp
+    src/safety_base.cpp
+    src/safety_geometry.cpp
+    src/safety_joints.cpp
+    src/safety_layer.cpp
     src/torso_channel.cpp
     src/touchpad.cpp
   DEPENDS Eigen3::Eigen)

@@ -27,3 +27,21 @@ if(TARGET bodyfollow::config)
     SOURCES controller_config_yaml_test.cpp
     DEPENDS bodyfollow::core bodyfollow::config)
 endif()
+
+# The safety layer (issue 7): one test file per rule group, allocation, and properties over
+# the fuzz driver's seeded streams (tests/fuzz).
+bodyfollow_test(core_safety_tests
+  SOURCES
+    safety_watchdog_test.cpp
+    safety_base_test.cpp
+    safety_arm_test.cpp
+    safety_joints_test.cpp
+    safety_input_test.cpp
+    safety_allocation_test.cpp
+    safety_config_test.cpp
+  DEPENDS bodyfollow::core)
+
+bodyfollow_test(core_safety_property_tests
+  SOURCES safety_properties_test.cpp
+  DEPENDS bodyfollow::core)
+target_include_directories(core_safety_property_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../fuzz)

@@ -9,6 +9,7 @@
 //   bodyfollow config doc > docs/configuration.md
 #include "bodyfollow/config/robot_config.hpp"
 #include "bodyfollow/core/controller_config.hpp"
+#include "bodyfollow/core/safety_config.hpp"
 #include "bodyfollow/kinematics/ik_config.hpp"
 
 namespace bodyfollow::config {
@@ -17,6 +18,7 @@ struct AppConfig {
   RobotConfig robot;
   core::ControllerConfig controller;
   kinematics::IkConfig ik;
+  core::SafetyConfig safety;
 
   template <class V>
   void describe(V& v) {
@@ -25,6 +27,9 @@ struct AppConfig {
               "Baseline hybrid interface and coupled egocentric control (docs/controller.md).");
     v.section("ik", ik,
               "Arm inverse kinematics: one-shot search and teleoperation tracking (docs/ik.md).");
+    v.section("safety", safety,
+              "Safety layer: watchdog, base damping, elbow and end-effector rules, joint "
+              "limits, singularities (docs/safety.md).");
   }
 };
 
