@@ -45,6 +45,7 @@ TEST(SafetyWatchdog, StaleInputZeroesBaseAndTorsoInTheFirstStaleTick) {
   EXPECT_EQ(k.commands.torso.velocity, 0.0);
   EXPECT_TRUE(k.report.base.zeroed_watchdog);
   EXPECT_TRUE(k.report.torso.held);
+  EXPECT_FALSE(k.report.alerts.base_obstacle);  // no obstacle: not shown red while held
   // The controller itself saw no device and every motion blocked.
   EXPECT_FALSE(k.gated.input.hands[0].tracked);
   EXPECT_FALSE(k.gated.input.headset.tracked);

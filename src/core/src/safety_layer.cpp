@@ -151,16 +151,14 @@ Commands SafetyLayer::filter(const SafetyWorld& world, const Commands& commands,
   SafetyState& s = state_;
   Commands out = commands;
 
-  // Base.
+  // Base (measured even when held, so the report shows the obstacles).
   BaseSafetyReport& base = report.base;
+  out.base = filter_base(config_.base, world, s.blocks, commands.base, scratch_, base);
   if (s.hold_all) {
-    base.requested = commands.base;
     out.base = {};
     base.commanded = {};
     base.zeroed_watchdog = report.watchdog.state != WatchdogState::fresh;
     base.zeroed_world = !s.world_valid;
-  } else {
-    out.base = filter_base(config_.base, world, s.blocks, commands.base, scratch_, base);
   }
   report.alerts.base_obstacle = base.nearest_clearance < config_.base.warning_distance;
 

@@ -3,6 +3,7 @@
 // the values it compared. The GUI reads `alerts`; the log writes the whole record.
 #include <array>
 #include <cstdint>
+#include <limits>
 
 #include "bodyfollow/core/commands.hpp"
 #include "bodyfollow/core/geometry.hpp"
@@ -11,6 +12,9 @@
 #include "bodyfollow/core/safety_world.hpp"
 
 namespace bodyfollow::core {
+
+// A clearance with nothing to measure it to.
+inline constexpr double kNoObstacle = std::numeric_limits<double>::infinity();
 
 enum class WatchdogState : std::uint8_t {
   fresh = 0,
@@ -38,17 +42,17 @@ enum class ObstacleSource : std::uint8_t { none = 0, furniture, laser };
 
 // Base damping from the laser points (stage 2) and caps.
 struct BaseSafetyReport {
-  BaseTwist requested;             // the controller's twist
-  BaseTwist commanded;             // after the safety layer
-  bool zeroed_watchdog = false;    // input stale: all zero
-  bool zeroed_world = false;       // the world summary was invalid: all zero
-  bool capped = false;             // a component was above max_linear/angular_speed
-  bool blocked = false;            // a Perception block flag zeroed a component (belt and braces)
-  bool damped = false;             // a component toward an obstacle was reduced
-  bool stopped = false;            // ... to zero (an obstacle at or inside stop_distance)
-  bool fallback = false;           // the constraints could not all be met: translation zeroed
-  double nearest_clearance = 0.0;  // m from the footprint, +inf when no valid point
-  PlanarPoint nearest_point_B;     // that laser point
+  BaseTwist requested;           // the controller's twist
+  BaseTwist commanded;           // after the safety layer
+  bool zeroed_watchdog = false;  // input stale: all zero
+  bool zeroed_world = false;     // the world summary was invalid: all zero
+  bool capped = false;           // a component was above max_linear/angular_speed
+  bool blocked = false;          // a Perception block flag zeroed a component (belt and braces)
+  bool damped = false;           // a component toward an obstacle was reduced
+  bool stopped = false;          // ... to zero (an obstacle at or inside stop_distance)
+  bool fallback = false;         // the constraints could not all be met: translation zeroed
+  double nearest_clearance = kNoObstacle;  // m from the footprint, +inf when no valid point
+  PlanarPoint nearest_point_B;             // that laser point
   std::uint32_t points_used = 0;
   std::uint32_t points_ignored = 0;  // non-finite or inside the footprint
   friend bool operator==(const BaseSafetyReport&, const BaseSafetyReport&) = default;
@@ -57,8 +61,8 @@ struct BaseSafetyReport {
 struct ElbowReport {
   bool alert = false;
   ObstacleSource source = ObstacleSource::none;
-  int index = -1;          // furniture index or laser point index
-  double clearance = 0.0;  // m (+inf when nothing is near)
+  int index = -1;                  // furniture index or laser point index
+  double clearance = kNoObstacle;  // m
   friend bool operator==(const ElbowReport&, const ElbowReport&) = default;
 };
 
@@ -74,9 +78,9 @@ struct EndEffectorReport {
   bool alert = false;  // the wrist is shown red
   EndEffectorContact contact = EndEffectorContact::none;
   int box = -1;
-  double clearance = 0.0;  // m to that box (+inf when none is near)
-  Vec3 toward_W;           // unit direction from the end effector toward the box, in W
-  double removed = 0.0;    // m of target displacement toward the obstacle removed (stage 2)
+  double clearance = kNoObstacle;  // m to that box
+  Vec3 toward_W;                   // unit direction from the end effector toward the box, in W
+  double removed = 0.0;            // m of target displacement toward the obstacle removed (stage 2)
   friend bool operator==(const EndEffectorReport&, const EndEffectorReport&) = default;
 };
 
