@@ -146,6 +146,17 @@ TEST(SafetyEndEffector, TheRuleWorksInTheWorldFrameWhenTheBaseIsTurned) {
   EXPECT_NEAR(out.arms[1].X_B_EE_target.p.y, 0.02, 1e-9);
 }
 
+TEST(SafetyEndEffector, InsideABoxOnlyMotionOutIsAllowed) {
+  EndEffectorCase c;
+  c.rig.furniture = {table()};
+  const Vec3 ee{0.62, 0.0, 0.5};  // 2 cm inside the near face
+  const Commands deeper = c.run(ee, {0.7, 0.0, 0.5});
+  EXPECT_EQ(deeper.arms[1].X_B_EE_target.p.x, ee.x);
+  EXPECT_EQ(c.report.arms[1].end_effector.contact, EndEffectorContact::inside);
+  const Vec3 out{0.55, 0.0, 0.5};
+  EXPECT_EQ(c.run(ee, out).arms[1].X_B_EE_target.p, out);
+}
+
 TEST(SafetyEndEffector, OpenContainerInteriorIsReachableFromAbove) {
   EndEffectorCase c;
   c.rig.furniture = {{{0.9, 0.0}, {0.4, 0.4}, 0.0, 0.4, true, 0.02}};

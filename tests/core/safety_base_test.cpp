@@ -124,6 +124,22 @@ TEST(SafetyBaseDamping, NonFiniteAndSelfPointsAreIgnored) {
   EXPECT_EQ(c.report.base.points_used, 0u);
 }
 
+TEST(SafetyBaseDamping, MoreNearPointsThanTheScratchHoldsStopsTheBase) {
+  BaseCase c;
+  for (std::size_t i = 0; i <= kMaxLaserCandidates; ++i) {
+    c.rig.laser.push_back({kBase.half_length + 0.3, 0.0});
+  }
+  EXPECT_EQ(c.run({-0.1, 0.05, 0.2}), BaseTwist{});
+  EXPECT_TRUE(c.report.base.fallback);
+}
+
+TEST(SafetyBaseDamping, SlidingAlongAWallAtTheSlowDistanceIsNotDamped) {
+  BaseCase c;
+  c.rig.laser = wall_ahead(0.3);
+  const BaseTwist out = c.run({0.0, 0.1, 0.0});
+  EXPECT_EQ(out.vy, 0.1);  // the wall's oblique points are shadowed by its nearest ones
+}
+
 TEST(SafetyBaseDamping, SpeedsAreCappedAtTheBaseLimits) {
   BaseCase c;
   const BaseTwist out = c.run({5.0, -5.0, 9.0});
