@@ -121,6 +121,10 @@ class SafetyFuzzer {
       box.open_top = chance(0.2);
       furniture_.push_back(box);
     }
+    // Baseline, coupled and both: the layer must hold whichever mapping made the command.
+    constexpr ChannelMode kModes[] = {ChannelMode::baseline, ChannelMode::coupled,
+                                      ChannelMode::both};
+    controller_.set_modes(all_channels(kModes[integer(0, 2)]));
     has_region_ = chance(0.7);
     region_ = {{uniform(-3, 0), uniform(-3, 0)}, {uniform(0, 3), uniform(0, 3)}};
   }
