@@ -146,6 +146,16 @@ TEST(SafetySingularity, HaltsAtTheHaltThresholdAndWhenUnknown) {
   EXPECT_EQ(step_with_condition(25.0, std::nan("")), step_with_condition(25.0, 25.0));
 }
 
+TEST(SafetySingularity, AnUnfilledConditionNumberHaltsTheArm) {
+  LimitCase c;
+  c.rig.world.arms[1] = ArmWorld{kElbowRight, kHomeRight};  // condition left at its default
+  c.rig.proposal.condition_at_target = JointProposal{}.condition_at_target;
+  const double q0 = c.rig.proposal.targets.position[kA1];
+  c.target(kA1) = q0 + 0.5;
+  EXPECT_EQ(c.run().targets.position[kA1], q0);
+  EXPECT_EQ(c.report.arms[1].singularity.scale, 0.0);
+}
+
 TEST(SafetySingularity, LeavingASingularityIsAllowed) {
   const double full = kJ.arm_velocity[0] * 0.01;
   EXPECT_NEAR(step_with_condition(35.0, 34.0), full, 1e-12);

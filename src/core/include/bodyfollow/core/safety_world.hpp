@@ -4,6 +4,7 @@
 // values and views (std::span) of buffers the edge owns, so a tick copies nothing large and
 // allocates nothing. World frame W = odom (the scene description's frame); B = base_footprint.
 #include <array>
+#include <limits>
 #include <span>
 
 #include "bodyfollow/core/geometry.hpp"
@@ -47,9 +48,11 @@ struct SafetyRegion {
 
 // Per arm, from forward kinematics at the measured joints (positions in B).
 struct ArmWorld {
-  Vec3 p_B_elbow;          // arm_{side}_4_link origin
-  Vec3 p_B_EE;             // the end-effector frame the IK solves for
-  double condition = 1.0;  // condition number of the arm Jacobian at the measured joints
+  Vec3 p_B_elbow;  // arm_{side}_4_link origin
+  Vec3 p_B_EE;     // the end-effector frame the IK solves for
+  // Condition number of the arm Jacobian at the measured joints. Unknown (NaN, the
+  // default) halts the arm: a loop that forgets to fill it fails safe.
+  double condition = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct SafetyWorld {
@@ -76,7 +79,8 @@ struct JointProposal {
   JointTargets targets;  // kPortJointNames order
   // Condition number of the arm Jacobian at the proposed arm joints; NaN when unknown (then
   // the step is not taken to leave a singularity).
-  std::array<double, kSideCount> condition_at_target{};
+  std::array<double, kSideCount> condition_at_target{std::numeric_limits<double>::quiet_NaN(),
+                                                     std::numeric_limits<double>::quiet_NaN()};
   double dt = 0.01;  // s since the previous stage-3 call (the control period)
 };
 
