@@ -1,7 +1,8 @@
-// `bodyfollow bench log`: the session log at a 500 Hz control tick. The asynchronous writer
-// (what the control loop uses) beside a synchronous write(2) from the control thread, in the
-// same run: records/s sustained, drops, the writer thread's CPU share of one core, and what
-// the control thread pays per record (median and worst case).
+// `bodyfollow bench log`: the session log at a 500 Hz control tick with full TickRecords.
+// The session writer (what the control loop uses: encode into a preallocated buffer, copy
+// into the asynchronous writer's ring) beside encoding plus a synchronous write(2) from the
+// control thread, in the same run: records/s sustained, drops, the logging CPU share of one
+// core, and what the control thread pays per record (median and worst case).
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +16,8 @@
 #include "bodyfollow/bench/harness.hpp"
 #include "bodyfollow/eval/async_log_writer.hpp"
 #include "bodyfollow/eval/log_file.hpp"
+#include "bodyfollow/eval/session_log.hpp"
+#include "bodyfollow/eval/tick_record.hpp"
 
 namespace bodyfollow::bench {
 namespace {
@@ -22,7 +25,6 @@ namespace {
 struct LogBenchOptions {
   double seconds = 4.0;
   int rate_hz = 500;
-  int record_bytes = 2048;  // about one full tick record (inputs, state, commands, explanation)
   std::string dir = std::filesystem::temp_directory_path().string();
   bool json = false;
 };
@@ -61,19 +63,30 @@ void run_log_bench(const LogBenchOptions& o) {
       fs::path(o.dir) / ("bodyfollow_bench_async_" + std::to_string(::getpid()) + ".bflog");
   const fs::path sync_path =
       fs::path(o.dir) / ("bodyfollow_bench_sync_" + std::to_string(::getpid()) + ".bflog");
-  std::vector<std::uint8_t> record(static_cast<std::size_t>(o.record_bytes));
-  for (std::size_t i = 0; i < record.size(); ++i) record[i] = static_cast<std::uint8_t>(i * 7);
+  // A full tick record; the loop changes its time and a few values each tick, as a session
+  // loop refilling it in place would.
+  eval::TickRecord record;
+  record.scene.object_count = 4;
+  auto refill = [&record](std::uint64_t i) {
+    record.t = 0.002 * static_cast<double>(i);
+    record.robot.torso = 0.15 + 1e-6 * static_cast<double>(i % 1000);
+    record.result.commands.base.vx = 1e-4 * static_cast<double>(i % 500);
+    record.scene.p_W_EE[0].x = 1e-5 * static_cast<double>(i);
+  };
+  const std::size_t record_bytes = eval::tick_payload_bytes();
+  eval::SessionMeta meta;
+  meta.participant = "bench";
+  meta.task = "bench log";
 
   eval::AsyncLogStats stats;
   PacedResult async_run;
   double writer_cpu = 0.0;
   std::uint64_t async_bytes = 0;
   {
-    eval::AsyncLogWriter writer(async_path, R"({"bench":"log"})", 4096,
-                                static_cast<std::size_t>(o.record_bytes));
+    eval::SessionWriter writer(async_path, meta, 4096);
     async_run = run_paced(o, [&](std::uint64_t i) {
-      record[0] = static_cast<std::uint8_t>(i);
-      (void)writer.try_write(1, record);
+      refill(i);
+      (void)writer.write(record);
     });
     writer.flush();
     stats = writer.stats();
@@ -82,17 +95,19 @@ void run_log_bench(const LogBenchOptions& o) {
   async_bytes = fs::file_size(async_path);
   PacedResult sync_run;
   {
-    eval::LogFile file(sync_path, R"({"bench":"log"})");
+    eval::LogFile file(sync_path, eval::to_json(meta));
+    std::vector<std::uint8_t> payload(record_bytes);
     sync_run = run_paced(o, [&](std::uint64_t i) {
-      record[0] = static_cast<std::uint8_t>(i);
-      (void)file.append(1, record);
+      refill(i);
+      const std::size_t n = eval::encode_tick(record, payload);
+      (void)file.append(eval::kTickRecordType, {payload.data(), n});
     });
   }
   fs::remove(async_path);
   fs::remove(sync_path);
 
-  // The logging cost per tick: the writer thread's CPU plus the control thread's copy into
-  // the ring (the paced loop's own sleeping and timing are not logging).
+  // The logging cost per tick: the writer thread's CPU plus the control thread's encoding and
+  // copy into the ring (the paced loop's own sleeping and timing are not logging).
   double copy_s = 0.0;
   for (const double ns : async_run.call_ns) copy_s += 1e-9 * ns;
   const double cpu_share = 100.0 * (writer_cpu + copy_s) / async_run.wall_s;
@@ -103,7 +118,7 @@ void run_log_bench(const LogBenchOptions& o) {
   const double rate = static_cast<double>(stats.written) / async_run.wall_s;
   if (o.json) {
     std::cout << nlohmann::json{{"rate_hz", o.rate_hz},
-                                {"record_bytes", o.record_bytes},
+                                {"record_bytes", record_bytes},
                                 {"seconds", async_run.wall_s},
                                 {"async",
                                  {{"records_per_s", rate},
@@ -123,16 +138,17 @@ void run_log_bench(const LogBenchOptions& o) {
               << "\n";
     return;
   }
-  std::printf("session log at %d Hz, %d-byte records, %.1f s\n", o.rate_hz, o.record_bytes,
-              async_run.wall_s);
+  std::printf("session log at %d Hz, full tick records (%zu-byte payload), %.1f s\n", o.rate_hz,
+              record_bytes, async_run.wall_s);
   std::printf("  async writer: %.0f records/s written, %llu dropped, %llu write errors\n", rate,
               static_cast<unsigned long long>(stats.dropped),
               static_cast<unsigned long long>(stats.write_errors));
   std::printf(
-      "  logging CPU (writer thread + copies into the ring): %.2f %% of one core, "
+      "  logging CPU (writer thread + encoding and copy into the ring): %.2f %% of one core, "
       "%.2f us per tick\n",
       cpu_share, per_tick_us);
-  std::printf("  sync write(2) on the control thread instead: %.2f %% of one core\n", sync_share);
+  std::printf("  encode + sync write(2) on the control thread instead: %.2f %% of one core\n",
+              sync_share);
   std::printf("  control thread per record:  async median %.0f ns, max %.0f ns\n",
               median(async_run.call_ns), quantile(async_run.call_ns, 1.0));
   std::printf("                              sync write(2) median %.0f ns, max %.0f ns\n",
@@ -145,15 +161,12 @@ void run_log_bench(const LogBenchOptions& o) {
 void add_log_bench(CLI::App& bench) {
   auto o = std::make_shared<LogBenchOptions>();
   auto* cmd = bench.add_subcommand(
-      "log", "Session log at a 500 Hz tick: async writer vs synchronous write, in one run");
+      "log", "Session log at a 500 Hz tick, full tick records: async writer vs synchronous write");
   cmd->add_option("--seconds", o->seconds, "Duration of each run")
       ->check(CLI::Range(0.1, 600.0))
       ->capture_default_str();
   cmd->add_option("--rate", o->rate_hz, "Control tick rate, Hz")
       ->check(CLI::Range(1, 10000))
-      ->capture_default_str();
-  cmd->add_option("--record-bytes", o->record_bytes, "Payload bytes per record")
-      ->check(CLI::Range(1, 1 << 20))
       ->capture_default_str();
   cmd->add_option("--dir", o->dir, "Folder for the temporary log files")->capture_default_str();
   cmd->add_flag("--json", o->json, "Print JSON");

@@ -233,3 +233,21 @@ controller:
     # stall, is integrated as this and reported.
     # number, s, 0.001 .. 10.0
     max_time_step: 0.1
+
+# Thresholds of the study's measures (`bodyfollow metrics`, docs/measures.md).
+measures:
+  # Object manipulation time starts when the end effector enters the ball of this radius around the
+  # target: the object for a grasp, the target region's centre for a place (paper, Sec. IV: 0.3 m).
+  # number, m, 0.01 .. 5.0
+  manipulation_region_radius: 0.3
+
+  # An arm is near a joint limit while any of its joints is within this distance of its lower or
+  # upper URDF limit; each rising edge is one joint-limit event (MoveIt Servo default: 0.1 rad).
+  # number, rad, 0.0 .. 1.0
+  joint_limit_margin: 0.1
+
+  # An arm is near a singularity while the condition number kappa = sigma_max / sigma_min of its 6x7
+  # Jacobian (torso_lift_link to arm tool link) is above this; each rising edge is one singularity
+  # event (MoveIt Servo starts slowing at 17).
+  # number, 1.0 .. 1e+06
+  singularity_condition: 17.0

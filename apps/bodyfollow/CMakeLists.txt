@@ -7,9 +7,12 @@ add_executable(bodyfollow
   cmd_config.cpp
   cmd_sim.cpp
   cmd_display.cpp
-  cmd_explain.cpp)
+  cmd_explain.cpp
+  cmd_log.cpp
+  log_demo.cpp)
 target_link_libraries(bodyfollow PRIVATE
-  bodyfollow::core bodyfollow::config bodyfollow::kinematics bodyfollow::gui bodyfollow::sim bodyfollow_bench
+  bodyfollow::core bodyfollow::config bodyfollow::kinematics bodyfollow::gui bodyfollow::sim bodyfollow::eval
+  bodyfollow_bench
   CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(bodyfollow PRIVATE BODYFOLLOW_SOURCE_DIR="${BODYFOLLOW_SOURCE_DIR}"
                                               BODYFOLLOW_VERSION="${PROJECT_VERSION}")

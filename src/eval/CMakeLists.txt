@@ -5,4 +5,27 @@ bodyfollow_module(eval
     src/log_file.cpp
     src/log_reader.cpp
     src/async_log_writer.cpp
-  DEPENDS bodyfollow::core Threads::Threads)
+    src/tick_codec.cpp
+    src/tick_table.cpp
+    src/session_meta.cpp
+    src/session_log.cpp
+    src/replay.cpp
+    src/measures.cpp
+  DEPENDS bodyfollow::core bodyfollow::config bodyfollow::kinematics Threads::Threads
+  PRIVATE_DEPENDS nlohmann_json::nlohmann_json)
+
+# The software version written into every session log: `git describe` at configure time
+# when the source tree is a git checkout, else the project version.
+find_package(Git QUIET)
+set(BODYFOLLOW_SOFTWARE_VERSION "${PROJECT_VERSION}")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --tags
+                  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                  OUTPUT_VARIABLE bodyfollow_git_describe
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE bodyfollow_git_rc)
+  if(bodyfollow_git_rc EQUAL 0 AND bodyfollow_git_describe)
+    set(BODYFOLLOW_SOFTWARE_VERSION "${PROJECT_VERSION}+${bodyfollow_git_describe}")
+  endif()
+endif()
+set_source_files_properties(src/session_meta.cpp PROPERTIES COMPILE_DEFINITIONS
+                            "BODYFOLLOW_SOFTWARE_VERSION=\"${BODYFOLLOW_SOFTWARE_VERSION}\"")

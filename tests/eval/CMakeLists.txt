@@ -1,4 +1,8 @@
 bodyfollow_test(eval_tests
   SOURCES
     log_test.cpp
+    tick_record_test.cpp
+    session_log_test.cpp
+    replay_test.cpp
+    measures_test.cpp
   DEPENDS bodyfollow::eval)

@@ -7,6 +7,7 @@
 // regenerate the committed files (tests/config tells how when they drift):
 //   bodyfollow config show --defaults > config/default.yaml
 //   bodyfollow config doc > docs/configuration.md
+#include "bodyfollow/config/measures_config.hpp"
 #include "bodyfollow/config/robot_config.hpp"
 #include "bodyfollow/core/controller_config.hpp"
 
@@ -15,12 +16,15 @@ namespace bodyfollow::config {
 struct AppConfig {
   RobotConfig robot;
   core::ControllerConfig controller;
+  MeasuresConfig measures;
 
   template <class V>
   void describe(V& v) {
     v.section("robot", robot, "Robot model and control loop.");
     v.section("controller", controller,
               "Baseline hybrid interface and coupled egocentric control (docs/controller.md).");
+    v.section("measures", measures,
+              "Thresholds of the study's measures (`bodyfollow metrics`, docs/measures.md).");
   }
 };
 
