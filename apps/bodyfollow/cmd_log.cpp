@@ -296,23 +296,22 @@ void add_log_group(CLI::App& app) {
       "Byte offset in the tick payload (after its 2-byte version), type and dotted name of\n"
       "every field, in order. Types: f64 (IEEE-754 double, little-endian), bool (1 byte, 0/1),\n"
       "u8, i32 (little-endian), enum (1 byte; the names list values 0, 1, ...).\n"
-      "Example: bodyfollow log schema --markdown");
+      "docs/log_schema.md is the --markdown output:\n"
+      "  bodyfollow log schema --markdown > docs/log_schema.md");
   auto markdown = std::make_shared<bool>(false);
   schema->add_flag("--markdown", *markdown, "Print a Markdown table");
   schema->callback([markdown] {
-    const auto fields = eval::tick_schema();
-    if (*markdown) std::printf("| offset | type | field |\n|---:|---|---|\n");
-    for (const eval::FieldInfo& f : fields) {
-      if (*markdown) {
-        std::printf("| %zu | %s | `%s` |\n", f.offset, f.type.c_str(), f.name.c_str());
-      } else {
-        std::printf("%6zu  %-6s %s\n", f.offset,
-                    f.type.rfind("enum", 0) == 0 ? "enum" : f.type.c_str(), f.name.c_str());
-      }
+    if (*markdown) {
+      std::fputs(eval::tick_schema_markdown().c_str(), stdout);
+      return;
     }
-    std::printf("%s%zu fields, %zu payload bytes (tick payload version %u)\n",
-                *markdown ? "\n" : "", fields.size(), eval::tick_payload_bytes(),
-                static_cast<unsigned>(eval::kTickPayloadVersion));
+    const auto fields = eval::tick_schema();
+    for (const eval::FieldInfo& f : fields) {
+      std::printf("%6zu  %-6s %s\n", f.offset,
+                  f.type.rfind("enum", 0) == 0 ? "enum" : f.type.c_str(), f.name.c_str());
+    }
+    std::printf("%zu fields, %zu payload bytes (tick payload version %u)\n", fields.size(),
+                eval::tick_payload_bytes(), static_cast<unsigned>(eval::kTickPayloadVersion));
   });
 
   auto* demo = group->add_subcommand("demo", "Record a scripted demo session (to try the tools)");

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <sstream>
 #include <vector>
@@ -130,6 +132,13 @@ TEST(TickCsv, HasOneNamedColumnPerFieldAndOneRowPerTick) {
   EXPECT_EQ(cell("result.explanation.base_vx.rule"), "eq5_arm_reach");
   EXPECT_EQ(cell("t"), "0.002");
   EXPECT_EQ(cell("scene.events.0.kind"), "grasp");
+}
+
+TEST(TickSchema, TheCommittedFieldListMatchesTheCode) {
+  std::ifstream in(std::string(BODYFOLLOW_SOURCE_DIR) + "/docs/log_schema.md");
+  const std::string committed((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(committed, tick_schema_markdown())
+      << "regenerate: bodyfollow log schema --markdown > docs/log_schema.md";
 }
 
 }  // namespace

@@ -403,7 +403,7 @@ void fields(V& v, TickRecord& x) {
   v.item("perception", x.perception);
   v.item("result", x.result);
   v.item("ik", x.ik, kSideNames);
-  v.item("joint_targets", x.joint_targets);
+  v.item("joint_targets", x.joint_targets, core::kPortJointNames);
   v.item("base_twist", x.base_twist);
   v.item("scene", x.scene);
 }

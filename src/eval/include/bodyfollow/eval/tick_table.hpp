@@ -20,6 +20,8 @@ struct FieldInfo {
   std::size_t offset;  // byte offset in the payload (after the 2-byte version: 2)
 };
 [[nodiscard]] std::vector<FieldInfo> tick_schema();
+// The field list as Markdown (docs/log_schema.md is this text; a test keeps it so).
+[[nodiscard]] std::string tick_schema_markdown();
 
 // Header row, then one row per record. Doubles print with 17 significant digits (they read
 // back to the same bits); NaN and infinities as NaN, Inf, -Inf; enums by name.
