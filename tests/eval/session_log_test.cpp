@@ -131,7 +131,7 @@ TEST(SessionLog, SurvivesKillNineAtRandomPoints) {
         for (std::uint64_t seq = 0;; ++seq) {
           const TickRecord r = testing::sample_record(seq);
           while (!writer.write(r)) ::usleep(50);  // never skip an index
-          if (seq % 8 == 7) ::usleep(100);  // fast, but leaves the parent some CPU
+          if (seq % 8 == 7) ::usleep(100);        // fast, but leaves the parent some CPU
         }
       } catch (...) {
       }
@@ -149,14 +149,13 @@ TEST(SessionLog, SurvivesKillNineAtRandomPoints) {
     ::waitpid(child, &status, 0);
     ASSERT_TRUE(WIFSIGNALED(status)) << "trial " << trial;
     ASSERT_EQ(got, 1) << "trial " << trial << ": the child did not start writing";
-    if (!fs::exists(path)) continue;  // killed before the file was created
+    ASSERT_TRUE(fs::exists(path)) << "trial " << trial;
+    // The header was complete before the child reported ready, so the log must read.
     Session s;
     try {
       s = read_session(path);
     } catch (const std::runtime_error& e) {
-      // Only a header cut short may fail to read (nothing was recorded yet).
-      const std::size_t header = 20 + to_json(sample_meta()).size();
-      EXPECT_LT(fs::file_size(path), header) << "trial " << trial << ": " << e.what();
+      ADD_FAILURE() << "trial " << trial << ": " << e.what();
       continue;
     }
     EXPECT_NE(s.end, LogEnd::corrupt_record) << s.end_detail;
