@@ -60,7 +60,8 @@ inline TickRecord sample_record(std::uint64_t seq) {
   r.result.explanation.reach.arms[1][3].boundary = static_cast<core::Boundary>(seq % 9);
   r.result.explanation.reach.arms[1][3].value = next();
   r.result.explanation.arms[1].p_signal = {next(), next(), next()};
-  r.ik[0] = {static_cast<std::uint8_t>(seq % 7), static_cast<std::int32_t>(seq % 1000) - 500};
+  r.ik[0] = {flag(), static_cast<std::uint8_t>(seq % 7),
+             static_cast<std::int32_t>(seq % 1000) - 500};
   for (double& q : r.joint_targets) q = next();
   r.base_twist = {next(), next(), next()};
   r.scene.X_W_B.p = {next(), next(), next()};

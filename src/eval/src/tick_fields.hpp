@@ -376,6 +376,7 @@ void fields(V& v, core::StepResult& x) {
 }
 template <class V>
 void fields(V& v, ArmIkOutcome& x) {
+  v.item("ran", x.ran);
   v.item("status", x.status);
   v.item("iterations", x.iterations);
 }

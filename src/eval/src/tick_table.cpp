@@ -18,7 +18,7 @@ std::string type_name() {
   } else if constexpr (std::is_enum_v<T>) {
     std::string s = "enum:";
     for (int i = 0; i <= enum_max<T>(); ++i) {
-      s += i == 0 ? " " : "|";
+      s += i == 0 ? " " : "/";  // not "|": the type goes into Markdown tables
       s += enum_name(static_cast<T>(i));
     }
     return s;

@@ -10,12 +10,14 @@
 #include "bodyfollow/config/measures_config.hpp"
 #include "bodyfollow/config/robot_config.hpp"
 #include "bodyfollow/core/controller_config.hpp"
+#include "bodyfollow/kinematics/ik_config.hpp"
 
 namespace bodyfollow::config {
 
 struct AppConfig {
   RobotConfig robot;
   core::ControllerConfig controller;
+  kinematics::IkConfig ik;
   MeasuresConfig measures;
 
   template <class V>
@@ -23,6 +25,8 @@ struct AppConfig {
     v.section("robot", robot, "Robot model and control loop.");
     v.section("controller", controller,
               "Baseline hybrid interface and coupled egocentric control (docs/controller.md).");
+    v.section("ik", ik,
+              "Arm inverse kinematics: one-shot search and teleoperation tracking (docs/ik.md).");
     v.section("measures", measures,
               "Thresholds of the study's measures (`bodyfollow metrics`, docs/measures.md).");
   }

@@ -31,9 +31,11 @@ inline constexpr std::uint16_t kTickPayloadVersion = 1;
 inline constexpr std::size_t kMaxObjects = 8;     // objects tracked in the scene block
 inline constexpr std::size_t kMaxTaskEvents = 4;  // task events in one tick
 
-// Outcome of one arm's inverse kinematics this tick, as plain numbers (the kinematics
-// module's IkStatus value, cast to its underlying integer; 0 when no IK ran).
+// Outcome of one arm's inverse kinematics this tick, as plain numbers: whether IK ran, and
+// then the kinematics module's IkStatus (ik_result.hpp) as its underlying value and the
+// solver's iteration count.
 struct ArmIkOutcome {
+  bool ran = false;
   std::uint8_t status = 0;
   std::int32_t iterations = 0;
   friend bool operator==(const ArmIkOutcome&, const ArmIkOutcome&) = default;

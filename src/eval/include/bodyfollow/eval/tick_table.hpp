@@ -16,7 +16,7 @@ namespace bodyfollow::eval {
 
 struct FieldInfo {
   std::string name;    // dotted path, e.g. "result.commands.base.vx"
-  std::string type;    // f64, bool, u8, i32, or "enum: name0|name1|..."
+  std::string type;    // f64, bool, u8, i32, or "enum: name0/name1/..."
   std::size_t offset;  // byte offset in the payload (after the 2-byte version: 2)
 };
 [[nodiscard]] std::vector<FieldInfo> tick_schema();
