@@ -9,11 +9,13 @@ add_executable(bodyfollow
   cmd_display.cpp
   cmd_explain.cpp
   cmd_analyze.cpp
+  cmd_log.cpp
+  log_demo.cpp
   drive_time.cpp
   scene_task.cpp)
 target_link_libraries(bodyfollow PRIVATE
   bodyfollow::core bodyfollow::config bodyfollow::kinematics bodyfollow::session bodyfollow::gui
-  bodyfollow::sim bodyfollow::stats bodyfollow_bench
+  bodyfollow::sim bodyfollow::stats bodyfollow::eval bodyfollow_bench
   CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(bodyfollow PRIVATE BODYFOLLOW_SOURCE_DIR="${BODYFOLLOW_SOURCE_DIR}"
                                               BODYFOLLOW_VERSION="${PROJECT_VERSION}")

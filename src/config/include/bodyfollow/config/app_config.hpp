@@ -7,6 +7,7 @@
 // regenerate the committed files (tests/config tells how when they drift):
 //   bodyfollow config show --defaults > config/default.yaml
 //   bodyfollow config doc > docs/configuration.md
+#include "bodyfollow/config/measures_config.hpp"
 #include "bodyfollow/config/robot_config.hpp"
 #include "bodyfollow/core/controller_config.hpp"
 #include "bodyfollow/core/safety_config.hpp"
@@ -19,6 +20,7 @@ struct AppConfig {
   core::ControllerConfig controller;
   kinematics::IkConfig ik;
   core::SafetyConfig safety;
+  MeasuresConfig measures;
 
   template <class V>
   void describe(V& v) {
@@ -30,6 +32,8 @@ struct AppConfig {
     v.section("safety", safety,
               "Safety layer: watchdog, base damping, elbow and end-effector rules, joint "
               "limits, singularities (docs/safety.md).");
+    v.section("measures", measures,
+              "Thresholds of the study's measures (`bodyfollow metrics`, docs/measures.md).");
   }
 };
 
