@@ -2,6 +2,7 @@
 // robot in every study scene (goal: cleaning >= 20x real time on one core), and the headless
 // head-camera frame rate at 640x480 (goal: >= 30 fps), measured in one run.
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -24,7 +25,17 @@ struct SimBenchOptions {
 struct SceneFigures {
   double steps_per_s = 0.0;
   double rtf = 0.0;
+  double cpu_rtf =
+      0.0;  // simulated / CPU seconds of this thread: one core's rate, whatever the load
 };
+
+// CPU time of the calling thread (s): on the shared machine the wall clock also counts the
+// time other processes hold the core.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 SceneFigures measure_scene(const std::string& scene, const SimBenchOptions& o) {
   const std::filesystem::path root = BODYFOLLOW_SOURCE_DIR;
@@ -35,10 +46,13 @@ SceneFigures measure_scene(const std::string& scene, const SimBenchOptions& o) {
   const double dt = config.physics_timestep;
   const int steps = static_cast<int>(o.batch_seconds / dt + 0.5);
   const auto step = [&](int) { robot.advance(dt); };
+  const double cpu_start = thread_cpu_seconds();
   const double ns = median(sample_ns_per_call(step, o.batches, steps));
+  const double cpu = thread_cpu_seconds() - cpu_start;
   SceneFigures f;
   f.steps_per_s = 1e9 / ns;
   f.rtf = f.steps_per_s * dt;
+  f.cpu_rtf = static_cast<double>(o.batches) * steps * dt / cpu;
   return f;
 }
 
@@ -52,9 +66,10 @@ void run_sim_bench(const SimBenchOptions& o) {
   }
   for (const char* scene : sim::kSceneNames) {
     const SceneFigures f = measure_scene(scene, o);
-    out[scene] = {{"rtf", f.rtf}, {"steps_per_s", f.steps_per_s}};
+    out[scene] = {{"rtf", f.rtf}, {"steps_per_s", f.steps_per_s}, {"cpu_rtf", f.cpu_rtf}};
     if (!o.json) {
-      std::printf("  %-13s %9.0f steps/s  %6.1fx real time%s\n", scene, f.steps_per_s, f.rtf,
+      std::printf("  %-13s %9.0f steps/s  %6.1fx real time  (%.1fx per CPU second)%s\n", scene,
+                  f.steps_per_s, f.rtf, f.cpu_rtf,
                   std::string(scene) == "cleaning" ? "  (goal >= 20x)" : "");
     }
   }
@@ -103,8 +118,10 @@ void add_sim_bench(CLI::App& bench) {
   cmd->add_option("--frames", options->frames, "Camera frames timed")
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();
-  cmd->add_flag("--json", options->json,
-                "Print JSON: {\"<scene>\": {\"rtf\", \"steps_per_s\"}, \"camera_fps\", ...}");
+  cmd->add_flag(
+      "--json", options->json,
+      "Print JSON: {\"<scene>\": {\"rtf\", \"steps_per_s\", \"cpu_rtf\"}, \"camera_fps\", "
+      "...}");
   cmd->callback([options] { run_sim_bench(*options); });
 }
 

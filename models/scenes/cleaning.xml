@@ -26,21 +26,25 @@
     <geom name="wall_organizer_wall_ny" type="box" pos="-1.15 -0.2425 0.975" size="0.135 0.0075 0.075" rgba="0.3 0.45 0.6 1" contype="3" conaffinity="3"/>
     <body name="bottle_1" pos="0.72 0.2 0.75">
       <joint name="bottle_1_free" type="free"/>
-      <geom name="bottle_1" type="cylinder" size="0.032 0.1" pos="0 0 0.1" mass="0.25" rgba="0.1 0.6 0.2 1" contype="3" conaffinity="3" friction="1.2 0.01 0.0002" condim="4"/>
+      <geom name="bottle_1" type="capsule" fromto="0 0 0.036 0 0 0.168" size="0.032" mass="0.23" rgba="0.1 0.6 0.2 1" contype="3" conaffinity="3" friction="1.2 0.01 0.0002" condim="4"/>
+      <geom name="bottle_1_foot" type="box" size="0.024 0.024 0.005" pos="0 0 0.005" mass="0.02" rgba="0.1 0.6 0.2 1" contype="3" conaffinity="3" friction="1.2 0.01 0.0002" condim="3"/>
     </body>
     <body name="bottle_2" pos="0 1 0.5">
       <joint name="bottle_2_free" type="free"/>
-      <geom name="bottle_2" type="cylinder" size="0.032 0.1" pos="0 0 0.1" mass="0.25" rgba="0.1 0.6 0.2 1" contype="3" conaffinity="3" friction="1.2 0.01 0.0002" condim="4"/>
+      <geom name="bottle_2" type="capsule" fromto="0 0 0.036 0 0 0.168" size="0.032" mass="0.23" rgba="0.1 0.6 0.2 1" contype="3" conaffinity="3" friction="1.2 0.01 0.0002" condim="4"/>
+      <geom name="bottle_2_foot" type="box" size="0.024 0.024 0.005" pos="0 0 0.005" mass="0.02" rgba="0.1 0.6 0.2 1" contype="3" conaffinity="3" friction="1.2 0.01 0.0002" condim="3"/>
     </body>
     <body name="bottle_3" pos="0 -1.1 0.4">
       <joint name="bottle_3_free" type="free"/>
-      <geom name="bottle_3" type="cylinder" size="0.032 0.1" pos="0 0 0.1" mass="0.25" rgba="0.1 0.6 0.2 1" contype="3" conaffinity="3" friction="1.2 0.01 0.0002" condim="4"/>
+      <geom name="bottle_3" type="capsule" fromto="0 0 0.036 0 0 0.168" size="0.032" mass="0.23" rgba="0.1 0.6 0.2 1" contype="3" conaffinity="3" friction="1.2 0.01 0.0002" condim="4"/>
+      <geom name="bottle_3_foot" type="box" size="0.024 0.024 0.005" pos="0 0 0.005" mass="0.02" rgba="0.1 0.6 0.2 1" contype="3" conaffinity="3" friction="1.2 0.01 0.0002" condim="3"/>
     </body>
-    <body name="cloth_B2_2" pos="0.8 -0.2 0.76">
-      <composite prefix="cloth_" type="cloth" count="5 5 1" spacing="0.06" flatinertia="0.01">
+    <body name="cloth_B1_1" pos="0.8 -0.2 0.76">
+      <joint name="cloth_free" type="free"/>
+      <composite prefix="cloth_" type="cloth" count="3 3 1" spacing="0.12" flatinertia="0.01">
         <joint kind="main" damping="0.001"/>
-        <skin rgba="0.2 0.5 0.8 1" inflate="0.004" subgrid="2"/>
-        <geom type="sphere" size="0.006" mass="0.002" rgba="0.2 0.5 0.8 1" group="3" contype="4" conaffinity="3" friction="1.2 0.01 0.0002" condim="4"/>
+        <skin rgba="0.2 0.5 0.8 1" inflate="0.004" subgrid="3"/>
+        <geom type="sphere" size="0.006" mass="0.00555556" rgba="0.2 0.5 0.8 1" group="3" contype="4" conaffinity="3" friction="1.2 0.01 0.0002" condim="3"/>
       </composite>
     </body>
   </worldbody>

@@ -14,7 +14,8 @@
     <geom name="table_low" type="box" pos="0.85 -0.45 0.275" size="0.3 0.3 0.275" rgba="0.45 0.35 0.25 1" contype="3" conaffinity="3"/>
     <body name="bottle" pos="0.7 0.3 0.75">
       <joint name="bottle_free" type="free"/>
-      <geom name="bottle" type="cylinder" size="0.032 0.1" pos="0 0 0.1" mass="0.25" rgba="0.1 0.6 0.2 1" contype="3" conaffinity="3" friction="1.2 0.01 0.0002" condim="4"/>
+      <geom name="bottle" type="capsule" fromto="0 0 0.036 0 0 0.168" size="0.032" mass="0.23" rgba="0.1 0.6 0.2 1" contype="3" conaffinity="3" friction="1.2 0.01 0.0002" condim="4"/>
+      <geom name="bottle_foot" type="box" size="0.024 0.024 0.005" pos="0 0 0.005" mass="0.02" rgba="0.1 0.6 0.2 1" contype="3" conaffinity="3" friction="1.2 0.01 0.0002" condim="3"/>
     </body>
   </worldbody>
 </mujoco>

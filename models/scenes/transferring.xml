@@ -19,7 +19,8 @@
     <geom name="basket_wall_ny" type="box" pos="0 0.726 0.675" size="0.168 0.006 0.075" rgba="0.7 0.55 0.3 1" contype="3" conaffinity="3"/>
     <body name="spray_bottle" pos="0.7 0.1 0.75">
       <joint name="spray_bottle_free" type="free"/>
-      <geom name="spray_bottle" type="cylinder" size="0.036 0.12" pos="0 0 0.12" mass="0.3" rgba="0.9 0.9 0.95 1" contype="3" conaffinity="3" friction="1.2 0.01 0.0002" condim="4"/>
+      <geom name="spray_bottle" type="capsule" fromto="0 0 0.04 0 0 0.204" size="0.036" mass="0.28" rgba="0.9 0.9 0.95 1" contype="3" conaffinity="3" friction="1.2 0.01 0.0002" condim="4"/>
+      <geom name="spray_bottle_foot" type="box" size="0.027 0.027 0.005" pos="0 0 0.005" mass="0.02" rgba="0.9 0.9 0.95 1" contype="3" conaffinity="3" friction="1.2 0.01 0.0002" condim="3"/>
       <geom name="spray_bottle_nozzle" type="box" size="0.03 0.012 0.02" pos="0.015 0 0.26" mass="0.02" rgba="0.9 0.2 0.2 1" contype="3" conaffinity="3" friction="1.2 0.01 0.0002" condim="4"/>
     </body>
   </worldbody>

@@ -7,6 +7,7 @@ bodyfollow_module(sim
     src/base_laser.cpp
     src/gl_context.cpp
     src/head_camera.cpp
+    src/mujoco_errors.cpp
     src/mujoco_model.cpp
     src/mujoco_robot.cpp
     src/png_writer.cpp
@@ -14,5 +15,6 @@ bodyfollow_module(sim
     src/robot_mjcf.cpp
     src/scene_description.cpp
     src/scene_mjcf.cpp
+    src/task_monitor.cpp
   DEPENDS bodyfollow::core bodyfollow::kinematics Eigen3::Eigen mujoco::mujoco
   PRIVATE_DEPENDS yaml-cpp ZLIB::ZLIB ${CMAKE_DL_LIBS})

@@ -3,7 +3,13 @@ bodyfollow_test(sim_tests
     mujoco_robot_test.cpp
     robot_mjcf_test.cpp
     scene_test.cpp
+    task_monitor_test.cpp
   DEPENDS bodyfollow::sim mujoco::mujoco)
+
+# The scripted reach-grasp-lift-place of every study object (20 seeded trials each; about
+# a minute or more in a release build). BODYFOLLOW_GRASP_TRIALS=N runs N trials instead.
+bodyfollow_test(sim_grasp_tests SOURCES scripted_grasp_test.cpp
+                DEPENDS bodyfollow::sim bodyfollow::kinematics mujoco::mujoco)
 
 # The head camera, once per GL back end (each process can hold only one of them).
 bodyfollow_test(sim_camera_tests SOURCES head_camera_test.cpp DEPENDS bodyfollow::sim)

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "bodyfollow/sim/mujoco_errors.hpp"
+
 namespace bodyfollow::sim {
 namespace {
 
@@ -27,12 +29,14 @@ ModelPtr checked(mjModel* model, const std::array<char, kErrorSize>& error,
 }  // namespace
 
 ModelPtr load_model_file(const std::filesystem::path& path) {
+  install_mujoco_error_handlers();
   std::array<char, kErrorSize> error{};
   mjModel* model = mj_loadXML(path.string().c_str(), nullptr, error.data(), kErrorSize);
   return checked(model, error, path.string());
 }
 
 ModelPtr load_model_string(std::string_view xml, const std::string& virtual_name) {
+  install_mujoco_error_handlers();
   // mjVFS holds fixed-size name tables (megabytes): keep it off the stack.
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
@@ -49,6 +53,7 @@ ModelPtr load_model_string(std::string_view xml, const std::string& virtual_name
 }
 
 DataPtr make_data(const mjModel& model) {
+  install_mujoco_error_handlers();
   mjData* data = mj_makeData(&model);
   if (data == nullptr) throw std::runtime_error("MuJoCo could not allocate mjData");
   return DataPtr(data);

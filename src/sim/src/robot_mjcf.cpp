@@ -271,8 +271,10 @@ std::string generate_robot_mjcf(const std::filesystem::path& urdf_path) {
       << " (do not edit: regenerate; see docs/simulation.md). -->\n"
       << "<mujoco model=\"" << urdf.name() << "\">\n"
       << "  <compiler angle=\"radian\" inertiafromgeom=\"auto\"/>\n"
+      // Sparse constraint Jacobians: MuJoCo's "auto" picked dense ones for the cleaning scene,
+      // which cost it a third of its step (docs/simulation.md, "Benchmark").
       << "  <option timestep=\"0.002\" integrator=\"Euler\" cone=\"elliptic\" "
-         "impratio=\"10\"/>\n"
+         "impratio=\"10\" jacobian=\"sparse\"/>\n"
       << "  <size njmax=\"1500\" nconmax=\"300\"/>\n"
       << "  <visual>\n"
       << "    <global offwidth=\"" << kHeadCameraWidth << "\" offheight=\"" << kHeadCameraHeight

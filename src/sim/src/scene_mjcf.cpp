@@ -25,6 +25,7 @@ std::string vec(std::initializer_list<double> v) {
 }
 
 const char* kCollision = " contype=\"3\" conaffinity=\"3\"";
+const char* kSupportFriction = " friction=\"1.2 0.01 0.0002\" condim=\"3\"";
 // Cloth particles touch everything but each other (the composite's tendons keep them apart),
 // which keeps the cloth cheap: contype 4 matches no conaffinity, conaffinity 3 matches all.
 const char* kClothCollision = " contype=\"4\" conaffinity=\"3\"";
@@ -55,30 +56,49 @@ void furniture(std::ostringstream& out, const FurnitureBox& f) {
 void object(std::ostringstream& out, const SceneObject& o) {
   const ObjectShape s = object_shape(o.kind);
   const auto& p = o.position;
+  // condim 4 (torsional friction) where fingers grip; condim 3 where objects only rest.
   const char* friction = " friction=\"1.2 0.01 0.0002\" condim=\"4\"";
   if (o.kind == ObjectKind::cloth) {
-    // A deformable cloth: a grid of small spheres on MuJoCo's cloth composite.
-    constexpr int kCount = 5;
+    // A deformable cloth: a 3×3 grid of small spheres on MuJoCo's cloth composite (hinged
+    // bodies in a tree from the centre one). 3×3, not 5×5: the 5×5 cloth cost more than the
+    // rest of the cleaning scene together (docs/simulation.md, "Benchmark"). The centre body
+    // carries a free joint, so the whole cloth can be picked up and moved.
+    constexpr int kCount = 3;
     const double spacing = 2 * s.radius / (kCount - 1);
     // MuJoCo 2.2 names the composite's centre body <prefix>B<i>_<j>.
     out << "    <body name=\"" << o.name << "_B" << kCount / 2 << '_' << kCount / 2 << "\" pos=\""
         << vec({p[0], p[1], p[2] + 0.01}) << "\">\n"
+        << "      <joint name=\"" << o.name << "_free\" type=\"free\"/>\n"
         << "      <composite prefix=\"" << o.name << "_\" type=\"cloth\" count=\"" << kCount << ' '
         << kCount << " 1\" spacing=\"" << num(spacing) << "\" flatinertia=\"0.01\">\n"
         << "        <joint kind=\"main\" damping=\"0.001\"/>\n"
-        << "        <skin rgba=\"0.2 0.5 0.8 1\" inflate=\"0.004\" subgrid=\"2\"/>\n"
+        << "        <skin rgba=\"0.2 0.5 0.8 1\" inflate=\"0.004\" subgrid=\"3\"/>\n"
         << "        <geom type=\"sphere\" size=\"0.006\" mass=\"" << num(s.mass / (kCount * kCount))
-        << "\" rgba=\"0.2 0.5 0.8 1\" group=\"3\"" << kClothCollision << friction << "/>\n"
+        << "\" rgba=\"0.2 0.5 0.8 1\" group=\"3\"" << kClothCollision << kSupportFriction << "/>\n"
         << "      </composite>\n"
         << "    </body>\n";
     return;
   }
   const char* rgba = o.kind == ObjectKind::bottle ? "0.1 0.6 0.2 1" : "0.9 0.9 0.95 1";
+  // The body is a capsule: its contacts with the finger pads and the furniture boxes come
+  // from MuJoCo's exact capsule colliders (a pad touching the side gives a two-point line
+  // contact), where MuJoCo 2.2 collides a cylinder with the general convex (MPR) collider,
+  // one point per pair. A capsule cannot stand, so it ends kFootClearance above a flat square
+  // foot (exact box-box contacts) that stands the object upright.
+  constexpr double kFootClearance = 0.004;
+  constexpr double kFootHalfHeight = 0.005;
+  constexpr double kFootMass = 0.02;
+  const double foot = 0.75 * s.radius;  // half-side of the foot, inside the circle
   out << "    <body name=\"" << o.name << "\" pos=\"" << vec({p[0], p[1], p[2]}) << "\">\n"
       << "      <joint name=\"" << o.name << "_free\" type=\"free\"/>\n"
-      << "      <geom name=\"" << o.name << "\" type=\"cylinder\" size=\""
-      << vec({s.radius, s.height / 2}) << "\" pos=\"" << vec({0, 0, s.height / 2}) << "\" mass=\""
-      << num(s.mass) << "\" rgba=\"" << rgba << "\"" << kCollision << friction << "/>\n";
+      << "      <geom name=\"" << o.name << "\" type=\"capsule\" fromto=\""
+      << vec({0, 0, kFootClearance + s.radius, 0, 0, s.height - s.radius}) << "\" size=\""
+      << num(s.radius) << "\" mass=\"" << num(s.mass - kFootMass) << "\" rgba=\"" << rgba << "\""
+      << kCollision << friction << "/>\n"
+      << "      <geom name=\"" << o.name << "_foot\" type=\"box\" size=\""
+      << vec({foot, foot, kFootHalfHeight}) << "\" pos=\"" << vec({0, 0, kFootHalfHeight})
+      << "\" mass=\"" << num(kFootMass) << "\" rgba=\"" << rgba << "\"" << kCollision
+      << kSupportFriction << "/>\n";
   if (o.kind == ObjectKind::spray_bottle) {
     out << "      <geom name=\"" << o.name
         << "_nozzle\" type=\"box\" size=\"0.03 0.012 0.02\" pos=\""
