@@ -7,7 +7,8 @@ bodyfollow_test(sim_tests
   DEPENDS bodyfollow::sim mujoco::mujoco)
 
 # The scripted reach-grasp-lift-place of every study object (20 seeded trials each; about
-# a minute or more in a release build). BODYFOLLOW_GRASP_TRIALS=N runs N trials instead.
+# 40 s of CPU per object in a release build, ~5 min in all). BODYFOLLOW_GRASP_TRIALS=N runs
+# N trials instead.
 bodyfollow_test(sim_grasp_tests SOURCES scripted_grasp_test.cpp
                 DEPENDS bodyfollow::sim bodyfollow::kinematics mujoco::mujoco)
 

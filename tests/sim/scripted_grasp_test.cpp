@@ -6,6 +6,8 @@
 // straight Cartesian lines with the project's IK (right/left_grasp chains, torso frame).
 // Each trial's seed shifts and turns the object's start pose (±6 mm, ±10°) and the grasp
 // point (±4 mm in height, ±3 mm along the approach).
+// Environment: BODYFOLLOW_GRASP_TRIALS=N (default 20) and BODYFOLLOW_GRASP_FIRST_TRIAL=K run
+// trials K..K+N-1; BODYFOLLOW_GRASP_TRACE=1 prints the gripper and object at each phase.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -203,7 +205,6 @@ class Script {
     grip(kFingerOpen);
     wait(0.6);
     trace("opened");
-    watch_ = true;
     // Out slowly while the fingers are beside the object (a lagging hand would drag it).
     if (!line_to(grasp_pose(release - 0.12 * place_dir, place_yaw), kApproachSpeed) ||
         !line_to(grasp_pose(release - 0.2 * place_dir + Eigen::Vector3d(0, 0, 0.02), place_yaw))) {
@@ -229,16 +230,6 @@ class Script {
         "    %-10s t %.2f grip %.3f %.3f %.3f obj %.3f %.3f %.3f fingers %.4f %.4f ncon %d\n",
         phase, robot_.time(), g.x(), g.y(), g.z(), b.x(), b.y(), b.z(), s.position[f],
         s.position[f + 1], robot_.data().ncon);
-    const mjModel& m = robot_.model();
-    for (int c = 0; c < robot_.data().ncon; ++c) {
-      const mjContact& k = robot_.data().contact[c];
-      std::printf("      contact %s - %s\n", mj_id2name(&m, mjOBJ_BODY, m.geom_bodyid[k.geom1]),
-                  mj_id2name(&m, mjOBJ_BODY, m.geom_bodyid[k.geom2]));
-    }
-    std::printf("      torso z %.3f arm", torso().translation().z());
-    for (std::size_t k = 0; k < 7; ++k)
-      std::printf(" %.2f/%.2f", s.position[arm_first_ + k], targets_.position[arm_first_ + k]);
-    std::printf("\n");
   }
 
   [[nodiscard]] bool grasped_seen() const { return grasped_; }
@@ -277,18 +268,6 @@ class Script {
   }
 
   void tick() {
-    if (watch_ && std::getenv("BODYFOLLOW_GRASP_TRACE") != nullptr) {
-      const mjModel& m = robot_.model();
-      for (int c = 0; c < robot_.data().ncon; ++c) {
-        const mjContact& k = robot_.data().contact[c];
-        const int b1 = m.geom_bodyid[k.geom1], b2 = m.geom_bodyid[k.geom2];
-        if (b1 != 0 && b2 != 0) {
-          std::printf("      t %.2f %s - %s at %.3f %.3f %.3f\n", robot_.time(),
-                      mj_id2name(&m, mjOBJ_BODY, b1), mj_id2name(&m, mjOBJ_BODY, b2), k.pos[0],
-                      k.pos[1], k.pos[2]);
-        }
-      }
-    }
     robot_.send_joint_targets(targets_);
     robot_.send_gripper_targets(grippers_);
     robot_.advance(kControlPeriod);
@@ -437,7 +416,6 @@ class Script {
   core::JointTargets targets_;
   core::GripperTargets grippers_;
   std::size_t arm_first_ = 0;
-  bool watch_ = false;
   bool grasped_ = false, released_ = false, placed_ = false, complete_ = false;
 };
 
