@@ -19,6 +19,9 @@ run_suite release build
 if [ "${1:-}" != "--quick" ]; then
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  # The release suite runs the scripted grasp test's 20 trials per object; under the
+  # sanitizers (several times slower) two per object check the same code for memory errors.
+  export BODYFOLLOW_GRASP_TRIALS=${BODYFOLLOW_GRASP_TRIALS:-2}
   run_suite sanitize build-sanitize
 fi
 echo "test.sh: all suites passed"

@@ -11,7 +11,6 @@ add_executable(bodyfollow
   cmd_analyze.cpp
   cmd_log.cpp
   log_demo.cpp
-  drive_time.cpp
   scene_task.cpp)
 target_link_libraries(bodyfollow PRIVATE
   bodyfollow::core bodyfollow::config bodyfollow::kinematics bodyfollow::session bodyfollow::gui

@@ -12,6 +12,9 @@
 
 #include "bodyfollow/config/yaml_reader.hpp"
 #include "bodyfollow/core/names.hpp"
+#include "bodyfollow/eval/measures.hpp"
+#include "bodyfollow/eval/session_log.hpp"
+#include "bodyfollow/eval/sim_recording.hpp"
 #include "bodyfollow/gui/display_renderer.hpp"
 #include "bodyfollow/gui/mp4_writer.hpp"
 #include "bodyfollow/gui/session_snapshot.hpp"
@@ -19,16 +22,16 @@
 #include "bodyfollow/session/session.hpp"
 #include "bodyfollow/sim/mujoco_robot.hpp"
 #include "bodyfollow/sim/scene_description.hpp"
+#include "bodyfollow/sim/task_monitor.hpp"
 #include "commands.hpp"
 #include "data_paths.hpp"
-#include "drive_time.hpp"
 #include "scene_task.hpp"
 
 namespace bodyfollow::app {
 namespace {
 
 struct DemoOptions {
-  std::string scene = "organizing";
+  std::string scene = "training";
   std::string out = "out/demo";
   std::string config;
   double max_seconds = 120.0;
@@ -38,9 +41,9 @@ struct DemoOptions {
   std::uint64_t seed = 1;
 };
 
-// Twice a second with --trace: the right hand's measured and target pose, the body, IK.
-void print_trace(const session::SessionTick& tick, session::OperatorPhase phase) {
-  const std::size_t right = core::index(core::Side::right);
+// Twice a second with --trace: the operating hand's measured and target pose, the body, IK.
+void print_trace(const session::SessionTick& tick, session::OperatorPhase phase, core::Side hand) {
+  const std::size_t right = core::index(hand);
   const core::Vec3& ee = tick.robot.arms[right].X_B_EE.p;
   const core::Vec3& target = tick.step.commands.arms[right].X_B_EE_target.p;
   const std::string_view ik = kinematics::to_string(tick.ik[right].status);
@@ -79,17 +82,8 @@ void run_demo(const DemoOptions& o) {
   const auto model = kinematics::RobotModel::from_urdf_file(default_urdf());
   session::Session loop(config, model, robot);
   const SceneTask task = first_task(scene, robot.model());
-  session::ScriptedOperatorConfig operator_config;
-  const core::ManipulationCouplingConfig& region = config.controller.manipulation_coupling;
-  operator_config.region_x_min = region.x_min;
-  operator_config.region_x_max = region.x_max;
-  operator_config.region_y_min = region.y_min;
-  operator_config.region_y_max = region.y_max;
-  operator_config.region_z_min = region.z_min;
-  operator_config.region_z_max = region.z_max;
-  // Out of a shelf first; from an open table straight up and across.
-  operator_config.retreat_distance = task.covered ? 0.12 : 0.0;
-  operator_config.lift_height = task.covered ? 0.04 : 0.10;
+  const session::ScriptedOperatorConfig operator_config =
+      scripted_operator_config(task, scene, config.controller);
   session::ScriptedOperator operator_(operator_config, task.p_W_start, task.p_W_place);
 
   std::filesystem::create_directories(o.out);
@@ -108,7 +102,12 @@ void run_demo(const DemoOptions& o) {
   std::printf("bodyfollow demo: scene %s, coupled control, scripted operator moving the %s\n",
               o.scene.c_str(), task.object.c_str());
 
-  DriveTime drive;
+  sim::TaskMonitor monitor(robot.model(), scene);
+  const std::filesystem::path log_path = out / "session.bflog";
+  std::filesystem::remove(log_path);  // the writer never overwrites; the demo's folder is its own
+  const eval::SessionMeta meta = eval::sim_session_meta(scene, config, "demo", "coupled", o.seed);
+  eval::SessionWriter log(log_path, meta);
+  eval::TickRecord record;
   nlohmann::json phases = nlohmann::json::array();
   std::vector<std::string> stills;
   std::map<std::string, int> ik_statuses;
@@ -122,12 +121,15 @@ void run_demo(const DemoOptions& o) {
     view.p_W_object = object_position(task, robot.data());
     const core::OperatorInput input = operator_.act(view);
     const session::SessionTick& tick = loop.tick(input, core::Perception{});
-    drive.add(tick.step.explanation, loop.period());
+    monitor.update(robot.data(), robot.time());
+    eval::fill_tick_record(tick, monitor, record);
+    (void)log.write(record);
     for (const auto& ik : tick.ik) {
       if (ik.solved_this_tick) ++ik_statuses[std::string(kinematics::to_string(ik.status))];
     }
 
-    if (o.trace && std::lround(tick.t * 100) % 50 == 0) print_trace(tick, operator_.phase());
+    if (o.trace && std::lround(tick.t * 100) % 50 == 0)
+      print_trace(tick, operator_.phase(), operator_config.hand);
     const bool phase_changed = operator_.phase() != phase;
     if (tick.t >= next_frame || phase_changed) {
       if (robot.read_head_camera(camera) == core::PortStatus::ok) {
@@ -162,9 +164,16 @@ void run_demo(const DemoOptions& o) {
     }
   }
   if (video) video->close();
+  log.flush();
+  const eval::Session recorded = eval::read_session(log_path);
+  const eval::Measures measures =
+      eval::compute_measures(meta, recorded.ticks, config.measures, eval::ArmModel(model));
+  nlohmann::json metrics = nlohmann::json::object();
+  for (const auto& [column, value] : eval::summary_columns(measures)) metrics[column] = value;
+
   const core::Vec3 p_end = object_position(task, robot.data());
-  const bool placed = in_target(task, p_end);
-  const bool completed = operator_.phase() == session::OperatorPhase::done && placed;
+  const bool placed = monitor.placed(0) || in_target(task, p_end);
+  const bool completed = monitor.task_complete();
   nlohmann::json summary{
       {"scene", o.scene},
       {"interface", "coupled"},
@@ -175,8 +184,9 @@ void run_demo(const DemoOptions& o) {
       {"task_time_s", loop.time() - start},
       {"object_final_position_m", {p_end.x, p_end.y, p_end.z}},
       {"phases", phases},
-      {"coupled_drive_time_s", drive.coupled_json()},
-      {"touchpad_drive_time_s", drive.touchpad_json()},
+      {"measures", metrics},
+      {"log", "session.bflog"},
+      {"log_dropped_records", log.stats().dropped},
       {"ik_statuses", ik_statuses},
       {"seed", o.seed},
       {"video", o.video ? nlohmann::json("operator_view.mp4") : nlohmann::json(nullptr)},
@@ -186,9 +196,10 @@ void run_demo(const DemoOptions& o) {
   std::printf("task %s in %.1f s of simulated time (%.1f s wall); object %s its target\n",
               completed ? "completed" : "NOT completed", loop.time() - start,
               wall_seconds() - wall_start, placed ? "in" : "not in");
-  std::printf("coupled control drove: %s\n", drive.coupled_json().dump().c_str());
-  std::printf("results in %s/ (operator_view.mp4, %zu PNGs, summary.json)\n", o.out.c_str(),
-              stills.size());
+  std::printf(
+      "results in %s/ (operator_view.mp4, %zu PNGs, summary.json, session.bflog: "
+      "`bodyfollow metrics %s/session.bflog`)\n",
+      o.out.c_str(), stills.size(), o.out.c_str());
 }
 
 }  // namespace
@@ -216,7 +227,7 @@ void add_demo_command(CLI::App& app) {
   demo->add_flag("!--no-video", options->video, "Skip the MP4 (PNGs and summary only)");
   demo->add_option("--seed", options->seed, "Seed of the simulation")->capture_default_str();
   demo->add_flag("--trace", options->trace,
-                 "Print the right hand, body and IK status twice a second (stderr)");
+                 "Print the operating hand, body and IK status twice a second (stderr)");
   demo->callback([options] { run_demo(*options); });
 }
 

@@ -1,20 +1,24 @@
-// `bodyfollow sim`: run the simulated robot in a study scene headless (hold the home pose or a
-// scripted motion until the controller drives it), write head-camera snapshots, and
-// regenerate the robot and scene MJCF from their sources.
+// `bodyfollow sim`: run the simulated robot in a study scene headless: under the controller
+// (`--mode baseline|coupled`, with the scripted or an idle operator), or holding the home pose
+// or a scripted motion without it; write head-camera snapshots; regenerate the MJCF.
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
 #include <string>
 
+#include "bodyfollow/session/scripted_operator.hpp"
+#include "bodyfollow/session/session.hpp"
 #include "bodyfollow/sim/mujoco_robot.hpp"
 #include "bodyfollow/sim/png_writer.hpp"
 #include "bodyfollow/sim/realtime_pacer.hpp"
 #include "bodyfollow/sim/robot_mjcf.hpp"
 #include "bodyfollow/sim/scene_description.hpp"
 #include "bodyfollow/sim/scene_mjcf.hpp"
+#include "bodyfollow/sim/task_monitor.hpp"
 #include "commands.hpp"
 #include "data_paths.hpp"
+#include "scene_task.hpp"
 
 namespace bodyfollow::app {
 namespace {
@@ -22,6 +26,8 @@ namespace {
 struct SimOptions {
   std::string scene = "training";
   std::string motion = "hold";
+  std::string mode;  // baseline | coupled: the controller drives the robot
+  std::string operator_kind = "scripted";
   bool realtime = false;
   double seconds = 5.0;
   double control_period = 0.01;
@@ -57,6 +63,72 @@ void scripted_motion(sim::MujocoRobot& robot, double t) {
   robot.send_joint_targets(targets);
 }
 
+void write_snapshot(const SimOptions& o, sim::MujocoRobot& robot) {
+  if (o.snapshot.empty()) return;
+  core::RgbImage image;
+  if (robot.read_head_camera(image) != core::PortStatus::ok) {
+    throw std::runtime_error("head camera unavailable: " + robot.camera_error());
+  }
+  sim::write_png(o.snapshot, image);
+  std::printf("wrote %s (%dx%d, %s)\n", o.snapshot.c_str(), image.width, image.height,
+              robot.camera_backend().c_str());
+}
+
+// The controller against the simulator (Session): the operator is the scripted one of the
+// demo (moving the scene's first object) or idle (tracked, hands still, nothing pressed).
+void run_controlled(const SimOptions& o, const sim::SceneDescription& scene) {
+  config::AppConfig config;
+  config.robot.control_rate = static_cast<int>(std::lround(1.0 / o.control_period));
+  config.controller.modes = core::all_channels(o.mode == "coupled" ? core::ChannelMode::coupled
+                                                                   : core::ChannelMode::baseline);
+  sim::SimConfig sim_config;
+  sim_config.physics_timestep = o.physics_timestep;
+  sim_config.seed = o.seed;
+  sim_config.initial_base = scene.robot_start;
+  sim::MujocoRobot robot(sim::scene_mjcf_path(data_dir(), o.scene), sim_config);
+  const auto model = kinematics::RobotModel::from_urdf_file(default_urdf());
+  session::Session loop(config, model, robot);
+  const SceneTask task = first_task(scene, robot.model());
+  session::ScriptedOperator scripted(scripted_operator_config(task, scene, config.controller),
+                                     task.p_W_start, task.p_W_place);
+  sim::TaskMonitor monitor(robot.model(), scene);
+  core::OperatorInput idle;
+  idle.headset.tracked = true;
+  for (core::HandController& hand : idle.hands) {
+    hand.tracked = true;
+    hand.X_O_C = {{0.3, 0.0, 1.0}, {}};
+  }
+  sim::RealtimePacer pacer;
+  double worst_lag = 0.0;
+  const double start = loop.time();
+  while (loop.time() - start < o.seconds) {
+    session::OperatorView view;
+    view.t = loop.time();
+    view.robot = loop.observe();
+    view.p_W_object = object_position(task, robot.data());
+    const bool use_script = o.operator_kind == "scripted" && !scripted.finished();
+    (void)loop.tick(use_script ? scripted.act(view) : idle, core::Perception{});
+    monitor.update(robot.data(), robot.time());
+    for (const sim::TaskEvent& e : monitor.events()) {
+      std::printf(
+          "  %6.2f s  %s%s%s\n", e.time - start,
+          sim::kTaskEventNames[static_cast<std::size_t>(e.kind)], e.object >= 0 ? " " : "",
+          e.object >= 0 ? scene.objects[static_cast<std::size_t>(e.object)].name.c_str() : "");
+    }
+    if (o.realtime) worst_lag = std::max(worst_lag, pacer.wait_until(robot.time()));
+    if (monitor.task_complete() && scripted.finished()) break;
+  }
+  const core::RobotState& robot_state = loop.observe();
+  std::printf(
+      "scene %s, %s control, %s operator: %.2f s simulated, base at (%.3f, %.3f, %.3f rad), "
+      "task %s%s\n",
+      o.scene.c_str(), o.mode.c_str(), o.operator_kind.c_str(), loop.time() - start,
+      robot_state.odometry.x, robot_state.odometry.y, robot_state.odometry.yaw,
+      monitor.task_complete() ? "complete" : "not complete",
+      o.realtime ? (", worst lag " + std::to_string(worst_lag) + " s").c_str() : "");
+  write_snapshot(o, robot);
+}
+
 void run_sim(const SimOptions& o) {
   const std::filesystem::path root = data_dir();
   if (!o.write_robot_mjcf.empty()) {
@@ -71,6 +143,10 @@ void run_sim(const SimOptions& o) {
   if (!o.write_robot_mjcf.empty() || o.write_scenes) return;
 
   const auto scene = sim::load_scene_description(sim::scene_yaml_path(root, o.scene));
+  if (!o.mode.empty()) {
+    run_controlled(o, scene);
+    return;
+  }
   sim::SimConfig config;
   config.physics_timestep = o.physics_timestep;
   config.seed = o.seed;
@@ -101,15 +177,7 @@ void run_sim(const SimOptions& o) {
   std::printf("scene %s: %.3f s simulated, base at (%.3f, %.3f, %.3f rad)%s\n", o.scene.c_str(),
               robot.time(), odom.x, odom.y, odom.yaw,
               o.realtime ? (", worst lag " + std::to_string(worst_lag) + " s").c_str() : "");
-  if (!o.snapshot.empty()) {
-    core::RgbImage image;
-    if (robot.read_head_camera(image) != core::PortStatus::ok) {
-      throw std::runtime_error("head camera unavailable: " + robot.camera_error());
-    }
-    sim::write_png(o.snapshot, image);
-    std::printf("wrote %s (%dx%d, %s)\n", o.snapshot.c_str(), image.width, image.height,
-                robot.camera_backend().c_str());
-  }
+  write_snapshot(o, robot);
 }
 
 }  // namespace
@@ -119,8 +187,18 @@ void add_sim_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("sim", "Run the MuJoCo robot in a study scene, headless");
   cmd->add_option("--scene", options->scene, "training|collecting|organizing|transferring|cleaning")
       ->capture_default_str();
+  cmd->add_option("--mode", options->mode,
+                  "Run the controller on every channel in this mode (Table I): baseline "
+                  "(touchpads) or coupled (the body follows gaze and hands)")
+      ->check(CLI::IsMember({"baseline", "coupled"}));
+  cmd->add_option("--operator", options->operator_kind,
+                  "With --mode: scripted (the demo's operator moves the scene's first object; "
+                  "it drives the body by coupled control only) or idle (tracked, still)")
+      ->check(CLI::IsMember({"scripted", "idle"}))
+      ->capture_default_str();
   cmd->add_option("--motion", options->motion,
-                  "hold (home pose) or scripted (the controller is not wired in yet)")
+                  "Without --mode: hold (home pose) or scripted (a base/torso/head motion, no "
+                  "controller)")
       ->check(CLI::IsMember({"hold", "scripted"}))
       ->capture_default_str();
   cmd->add_flag("--realtime", options->realtime,

@@ -64,4 +64,24 @@ bool in_target(const SceneTask& task, const core::Vec3& p_W_bottom) {
   return true;
 }
 
+session::ScriptedOperatorConfig scripted_operator_config(const SceneTask& task,
+                                                         const sim::SceneDescription& scene,
+                                                         const core::ControllerConfig& controller) {
+  session::ScriptedOperatorConfig c;
+  const core::ManipulationCouplingConfig& region = controller.manipulation_coupling;
+  c.region_x_min = region.x_min;
+  c.region_x_max = region.x_max;
+  c.region_y_min = region.y_min;
+  c.region_y_max = region.y_max;
+  c.region_z_min = region.z_min;
+  c.region_z_max = region.z_max;
+  const double bearing =
+      std::atan2(task.p_W_start.y - scene.robot_start[1], task.p_W_start.x - scene.robot_start[0]) -
+      scene.robot_start[2];
+  c.hand = std::sin(bearing) >= 0.0 ? core::Side::left : core::Side::right;
+  c.retreat_distance = task.covered ? 0.12 : 0.0;
+  c.lift_height = task.covered ? 0.04 : 0.10;
+  return c;
+}
+
 }  // namespace bodyfollow::app

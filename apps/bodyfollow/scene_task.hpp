@@ -3,7 +3,9 @@
 // must end up (the bottom of its target region), and its body in the MuJoCo model.
 #include <string>
 
+#include "bodyfollow/core/controller_config.hpp"
 #include "bodyfollow/core/geometry.hpp"
+#include "bodyfollow/session/scripted_operator.hpp"
 #include "bodyfollow/sim/mujoco_robot.hpp"
 #include "bodyfollow/sim/scene_description.hpp"
 
@@ -30,5 +32,11 @@ struct SceneTask {
 // The object's centre (bottom centre + half its height) inside its target region: where it
 // counts as placed (scene_description.hpp).
 [[nodiscard]] bool in_target(const SceneTask& task, const core::Vec3& p_W_bottom);
+
+// The scripted operator for this task: the hand on the object's side, the workspace region
+// of the controller, out of a shelf before lifting, straight up from an open table.
+[[nodiscard]] session::ScriptedOperatorConfig scripted_operator_config(
+    const SceneTask& task, const sim::SceneDescription& scene,
+    const core::ControllerConfig& controller);
 
 }  // namespace bodyfollow::app

@@ -11,7 +11,9 @@ bodyfollow_module(eval
     src/session_log.cpp
     src/replay.cpp
     src/measures.cpp
-  DEPENDS bodyfollow::core bodyfollow::config bodyfollow::kinematics Threads::Threads
+    src/sim_recording.cpp
+  DEPENDS bodyfollow::core bodyfollow::config bodyfollow::kinematics bodyfollow::session
+          bodyfollow::sim Threads::Threads
   PRIVATE_DEPENDS nlohmann_json::nlohmann_json)
 
 # The software version written into every session log: `git describe` at configure time

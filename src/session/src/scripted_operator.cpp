@@ -84,10 +84,11 @@ void ScriptedOperator::watch_headway(double error, const Eigen::Vector3d& p_B_er
 }
 
 core::Vec3 ScriptedOperator::waypoint_W(OperatorPhase phase) const {
-  const Eigen::Vector3d grasp = core::to_eigen(p_W_grasp_);
-  const Eigen::Vector3d place = core::to_eigen(p_W_place_grasp_);
   const Eigen::Vector3d a = core::to_eigen(approach_W_);
   const Eigen::Vector3d a_place = core::to_eigen(place_approach_W_);
+  // The grasping frame stops short of the object's axis by the pads' reach.
+  const Eigen::Vector3d grasp = core::to_eigen(p_W_grasp_) - config_.pad_reach * a;
+  const Eigen::Vector3d place = core::to_eigen(p_W_place_grasp_) - config_.pad_reach * a_place;
   const Eigen::Vector3d up(0.0, 0.0, config_.lift_height);
   switch (phase) {
     case OperatorPhase::pre_grasp:
@@ -133,7 +134,10 @@ void ScriptedOperator::move_hand_toward(const core::Vec3& p_B_goal, const core::
   // The target moves toward the goal at the hand's speed and turn rate.
   const Eigen::Vector3d p = core::to_eigen(X_B_target_.p);
   const Eigen::Vector3d step = goal - p;
-  const double max_step = config_.hand_speed * dt;
+  const bool fine = phase_ == OperatorPhase::grasp || phase_ == OperatorPhase::lift ||
+                    phase_ == OperatorPhase::insert || phase_ == OperatorPhase::lower ||
+                    phase_ == OperatorPhase::back_off;
+  const double max_step = (fine ? config_.fine_speed : config_.hand_speed) * dt;
   const Eigen::Vector3d p_new =
       step.norm() > max_step ? Eigen::Vector3d(p + step.normalized() * max_step) : goal;
   const Eigen::Quaterniond q = core::to_eigen(X_B_target_.q);

@@ -31,16 +31,19 @@ namespace bodyfollow::session {
 struct ScriptedOperatorConfig {
   core::Side hand = core::Side::right;
   double hand_speed = 0.15;          // m/s
+  double fine_speed = 0.06;          // m/s into and out of the grasp and the place
   double hand_turn_rate = 0.8;       // rad/s
   double position_tolerance = 0.02;  // m
   double grasp_height = 0.10;        // m above the object's bottom
-  double approach_distance = 0.12;   // m in front of the grasp pose
-  double lift_height = 0.04;         // m
-  double retreat_distance = 0.16;    // m pulled back before carrying
-  double release_lift = 0.12;        // m the open hand rises off the object
-  double gripper_wait = 1.0;         // s for the fingers to close or open
-  double look_time = 1.0;            // s looking at the object before reaching
-  double phase_timeout = 40.0;       // s
+  // The object's axis sits between the finger pads this far beyond the grasping frame.
+  double pad_reach = 0.05;          // m
+  double approach_distance = 0.12;  // m in front of the grasp pose
+  double lift_height = 0.04;        // m
+  double retreat_distance = 0.16;   // m pulled back before carrying
+  double release_lift = 0.12;       // m the open hand rises off the object
+  double gripper_wait = 1.0;        // s for the fingers to close or open
+  double look_time = 1.0;           // s looking at the object before reaching
+  double phase_timeout = 40.0;      // s
   // The workspace region of eqs. 4-5 (controller manipulation_coupling), as the operator
   // knows it from the display's dotted lines: to move the body it holds the hand `push`
   // past a boundary, and brings it back inside once the goal is within reach, so the body
