@@ -9,21 +9,14 @@
 
 #include "bodyfollow/kinematics/ik_solver.hpp"
 #include "bodyfollow/kinematics/named_chains.hpp"
+#include "ik_test_helpers.hpp"
 #include "test_model.hpp"
 
 namespace bodyfollow::kinematics {
 namespace {
 
-// Iteration budgets only: these tests never read a clock, so every result is reproducible.
-IkBudget iterations(int n) {
-  return IkBudget{n, std::numeric_limits<double>::infinity(), {}};
-}
-
-Pose fk(const Chain& chain, const JointVector& q) {
-  Pose X;
-  chain.forward(q, X);
-  return X;
-}
+using testing::fk;
+using testing::iterations;
 
 bool bitwise_equal(const JointVector& a, const JointVector& b) {
   return a.size() == b.size() &&

@@ -7,6 +7,7 @@
 
 #include "bodyfollow/kinematics/ik_solver.hpp"
 #include "bodyfollow/kinematics/named_chains.hpp"
+#include "ik_test_helpers.hpp"
 #include "test_model.hpp"
 
 namespace bodyfollow::kinematics {
@@ -14,15 +15,8 @@ namespace {
 
 constexpr double kDt = 0.01;  // 100 Hz
 
-IkBudget iterations(int n) {
-  return IkBudget{n, std::numeric_limits<double>::infinity(), {}};
-}
-
-Pose fk(const Chain& chain, const JointVector& q) {
-  Pose X;
-  chain.forward(q, X);
-  return X;
-}
+using testing::fk;
+using testing::iterations;
 
 // The arm's home-like configuration, away from limits (arm_{side}_1..7).
 JointVector comfortable(const Chain& chain) {
