@@ -11,6 +11,7 @@ add_executable(bodyfollow
   cmd_analyze.cpp
   cmd_log.cpp
   log_demo.cpp
+  replay_video.cpp
   scene_task.cpp)
 target_link_libraries(bodyfollow PRIVATE
   bodyfollow::core bodyfollow::config bodyfollow::kinematics bodyfollow::session bodyfollow::gui

@@ -20,6 +20,7 @@
 #include "commands.hpp"
 #include "data_paths.hpp"
 #include "log_demo.hpp"
+#include "replay_video.hpp"
 
 namespace bodyfollow::app {
 namespace {
@@ -70,10 +71,20 @@ void add_replay(CLI::App& app) {
       "bit; that holds for the same build and configuration.\n"
       "Prints ticks, matches and the first mismatch (tick, time, field, both values).\n"
       "Exit code 0 when everything matches, 1 otherwise.\n"
-      "Example: bodyfollow log demo /tmp/demo.bflog && bodyfollow replay /tmp/demo.bflog");
+      "With --video F.mp4 (a simulated session: its task is a scene), the recorded commands\n"
+      "also drive the simulator again (same scene, same seed) and the operator view is\n"
+      "rendered to F.mp4; the re-simulated robot is compared with the recorded states.\n"
+      "Example: bodyfollow log demo /tmp/demo.bflog && bodyfollow replay /tmp/demo.bflog\n"
+      "         bodyfollow demo && bodyfollow replay out/demo/session.bflog --video /tmp/r.mp4");
   auto path = std::make_shared<std::string>();
+  auto video = std::make_shared<std::string>();
+  auto fps = std::make_shared<double>(15.0);
   cmd->add_option("LOG", *path, "Session log (.bflog)")->required();
-  cmd->callback([path] {
+  cmd->add_option("--video", *video, "Re-render the operator view of a simulated session (MP4)");
+  cmd->add_option("--fps", *fps, "Frames per second of --video")
+      ->check(CLI::Range(1.0, 60.0))
+      ->capture_default_str();
+  cmd->callback([path, video, fps] {
     const eval::Session s = read_reporting(*path);
     const eval::ReplayReport report =
         eval::replay(eval::controller_config_from(s.meta, *path), s.ticks);
@@ -86,6 +97,13 @@ void add_replay(CLI::App& app) {
           m.tick, m.t, m.field.c_str(), m.recorded.c_str(), m.replayed.c_str());
     }
     std::printf("%s\n", report.ok() ? "MATCH: every result reproduced bit for bit" : "MISMATCH");
+    if (!video->empty()) {
+      const ReplayVideoResult v = render_replay_video(s, *video, *fps);
+      std::printf(
+          "wrote %s (%ld frames); re-simulated robot vs the recorded states: joints within "
+          "%.3g, base within %.3g m\n",
+          video->c_str(), v.frames, v.max_joint_difference, v.max_base_difference);
+    }
     if (!report.ok()) throw CLI::RuntimeError(1);
   });
 }

@@ -1,0 +1,9 @@
+# The program itself, run as a user runs it (these need ffmpeg/ffprobe and an EGL or OSMesa
+# GL, like the demo).
+add_test(NAME demo_replay_video
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/demo_replay_video.sh $<TARGET_FILE:bodyfollow>)
+set_tests_properties(demo_replay_video PROPERTIES TIMEOUT 300)
+# Mesa's GL (EGL or OSMesa) leaves allocations behind at exit that LeakSanitizer reports;
+# they are not ours (tests/sim/head_camera_test.cpp explains), so leak detection is off for
+# this program-level run. AddressSanitizer's other checks stay on.
+set_tests_properties(demo_replay_video PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
