@@ -62,14 +62,16 @@ TEST(ScriptedOperator, ActivatesWithoutAJumpAndReachesThePreGrasp) {
       std::hypot(target.p.x - measured.p.x, target.p.y - measured.p.y, target.p.z - measured.p.z),
       0.03);
   ASSERT_TRUE(run.run_until(OperatorPhase::grasp, 20.0)) << "pre-grasp not reached";
-  // In front of the bottle, on the line from the robot to it, the gripper pointing at it.
+  // In front of the bottle, on the line from the robot to it, the gripper pointing at it:
+  // the grasping frame stops approach_distance + pad_reach (0.12 + 0.05 m) short of its axis.
   const core::RobotState& robot = run.rig.loop->observe();
   const double c = std::cos(robot.odometry.yaw), s = std::sin(robot.odometry.yaw);
   const core::Vec3 p_B = robot.arms[kRight].X_B_EE.p;
   const double x_W = robot.odometry.x + c * p_B.x - s * p_B.y;
   const double y_W = robot.odometry.y + s * p_B.x + c * p_B.y;
-  EXPECT_LT(std::hypot(x_W - run.p_W_object.x, y_W - run.p_W_object.y), 0.16);
-  EXPECT_GT(std::hypot(x_W - run.p_W_object.x, y_W - run.p_W_object.y), 0.08);
+  const ScriptedOperatorConfig defaults;
+  EXPECT_NEAR(std::hypot(x_W - run.p_W_object.x, y_W - run.p_W_object.y),
+              defaults.approach_distance + defaults.pad_reach, 0.03);
 }
 
 }  // namespace
