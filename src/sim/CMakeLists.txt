@@ -13,6 +13,7 @@ bodyfollow_module(sim
     src/png_writer.cpp
     src/realtime_pacer.cpp
     src/robot_mjcf.cpp
+    src/safety_world_builder.cpp
     src/scene_description.cpp
     src/scene_mjcf.cpp
     src/task_monitor.cpp

@@ -24,4 +24,13 @@ kinematics::IkResult ArmIk::track(const core::Pose& X_B_EE_target, double torso,
   return solver_.track(X_T_EE, q_arm, dt);
 }
 
+double ArmIk::condition(const core::ArmJoints& q) const {
+  kinematics::JointVector q_arm(static_cast<int>(core::kArmJointCount));
+  for (std::size_t i = 0; i < core::kArmJointCount; ++i) q_arm[static_cast<int>(i)] = q[i];
+  kinematics::Pose X_T_EE;
+  kinematics::Jacobian J;
+  solver_.chain().forward_and_jacobian(q_arm, X_T_EE, J);
+  return kinematics::manipulability(J).condition;
+}
+
 }  // namespace bodyfollow::session

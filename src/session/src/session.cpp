@@ -7,6 +7,7 @@ Session::Session(const config::AppConfig& config, const kinematics::RobotModel& 
     : port_(port),
       period_(1.0 / config.robot.control_rate),
       controller_(config.controller),
+      safety_(config.safety),
       reader_(model),
       ik_{ArmIk(model, core::Side::left, config.ik), ArmIk(model, core::Side::right, config.ik)} {}
 
@@ -17,8 +18,7 @@ const core::RobotState& Session::observe() {
   return observed_;
 }
 
-void Session::update_arm_targets(double dt) {
-  const core::Commands& commands = last_.step.commands;
+void Session::update_arm_targets(const core::Commands& commands, double dt) {
   for (const core::Side side : core::kSides) {
     const std::size_t s = core::index(side);
     const core::ArmCommand& arm = commands.arms[s];
@@ -53,8 +53,7 @@ void Session::update_arm_targets(double dt) {
   }
 }
 
-const SessionTick& Session::tick(const core::OperatorInput& input,
-                                 const core::Perception& perception) {
+void Session::begin_tick(const core::OperatorInput& input) {
   (void)observe();
   if (!targets_initialised_) {
     for (const core::Side side : core::kSides) {
@@ -65,14 +64,62 @@ const SessionTick& Session::tick(const core::OperatorInput& input,
   last_.t = port_.time();
   last_.input = input;
   last_.robot = observed_;
-  last_.perception = perception;
-  last_.step = controller_.step(input, observed_, perception, last_.t);
-  update_arm_targets(period_);
-  build_port_commands(last_.step.commands, arm_targets_, joints_, last_.sent);
+}
+
+void Session::send_and_advance() {
   port_.send_joint_targets(last_.sent.joints);
   port_.send_base_twist(last_.sent.twist);
   port_.send_gripper_targets(last_.sent.grippers);
   port_.advance(period_);
+}
+
+const SessionTick& Session::tick(const core::OperatorInput& input,
+                                 const core::Perception& perception) {
+  begin_tick(input);
+  last_.perception = perception;
+  last_.step = controller_.step(input, observed_, perception, last_.t);
+  last_.safety_applied = false;
+  last_.commands = last_.step.commands;
+  update_arm_targets(last_.commands, period_);
+  build_port_commands(last_.commands, arm_targets_, joints_, last_.sent);
+  send_and_advance();
+  return last_;
+}
+
+const SessionTick& Session::tick(const core::OperatorInput& input, const core::SafetyWorld& world,
+                                 const core::InputTiming& timing) {
+  begin_tick(input);
+  last_.safety_applied = true;
+  core::SafetyReport& report = last_.safety;
+  const core::GateResult gated = safety_.gate(world, input, timing, report);
+  last_.perception = gated.perception;
+  last_.step = controller_.step(gated.input, observed_, gated.perception, last_.t);
+  last_.commands = safety_.filter(world, last_.step.commands, report);
+  // Paused arms (elbow alert, watchdog) are not solved: their targets stay as last sent.
+  update_arm_targets(last_.commands, period_);
+  build_port_commands(last_.commands, arm_targets_, joints_, last_.sent);
+
+  core::JointProposal proposal;
+  proposal.targets = last_.sent.joints;
+  proposal.dt = period_;
+  for (const core::Side side : core::kSides) {
+    const std::size_t s = core::index(side);
+    proposal.condition_at_target[s] = ik_[s].condition(arm_targets_.q[s]);
+  }
+  const core::LimitResult limited = safety_.limit(world, proposal, report);
+  if (limited.valid) {
+    last_.sent.joints = limited.targets;
+  } else {
+    last_.sent.joints.position = joints_.position;  // nothing valid to send: hold as measured
+  }
+  // The next IK step starts from what was sent, not from the unlimited solution.
+  for (const core::Side side : core::kSides) {
+    const std::size_t first = arm_first_joint(side);
+    core::ArmJoints& q = arm_targets_.q[core::index(side)];
+    for (std::size_t i = 0; i < core::kArmJointCount; ++i)
+      q[i] = last_.sent.joints.position[first + i];
+  }
+  send_and_advance();
   return last_;
 }
 

@@ -20,6 +20,10 @@ class ArmIk {
   [[nodiscard]] kinematics::IkResult track(const core::Pose& X_B_EE_target, double torso,
                                            const core::ArmJoints& q, double dt);
 
+  // Condition number of the arm Jacobian (the IK chain, torso excluded) at arm joints q:
+  // the safety layer's singularity measure. +inf at a singularity.
+  [[nodiscard]] double condition(const core::ArmJoints& q) const;
+
  private:
   kinematics::Chain torso_chain_;  // base_footprint -> torso_lift_link (torso_lift_joint)
   kinematics::IkSolver solver_;

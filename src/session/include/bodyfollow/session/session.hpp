@@ -12,6 +12,7 @@
 #include "bodyfollow/config/app_config.hpp"
 #include "bodyfollow/core/controller.hpp"
 #include "bodyfollow/core/robot_port.hpp"
+#include "bodyfollow/core/safety_layer.hpp"
 #include "bodyfollow/kinematics/ik_result.hpp"
 #include "bodyfollow/kinematics/robot_model.hpp"
 #include "bodyfollow/session/arm_ik.hpp"
@@ -33,7 +34,10 @@ struct SessionTick {
   core::OperatorInput input;
   core::RobotState robot;
   core::Perception perception;
-  core::StepResult step;
+  core::StepResult step;        // the controller's output (before the safety layer)
+  bool safety_applied = false;  // this tick ran the safety layer's three stages
+  core::Commands commands;      // what went to the IK and the base (after filter())
+  core::SafetyReport safety;    // the safety layer's record (when applied)
   std::array<ArmIkReport, core::kSideCount> ik{};
   PortCommands sent;
 };
@@ -47,7 +51,16 @@ class Session {
   // The robot as the port reports it now (what an operator looking at it would see).
   [[nodiscard]] const core::RobotState& observe();
 
-  // One control tick with this operator input and the safety layer's perception summary.
+  // One guarded control tick (docs/safety.md, "In the session loop"): the safety layer's
+  // gate() before the controller, filter() between the controller and the IK, limit() after
+  // the IK. `world` describes the robot's surroundings now (sim::SafetyWorldBuilder in
+  // simulation); `timing` says when the operator input last arrived, on a monotonic clock
+  // (its arrival time, never the message's own stamp).
+  const SessionTick& tick(const core::OperatorInput& input, const core::SafetyWorld& world,
+                          const core::InputTiming& timing);
+
+  // One control tick WITHOUT the safety layer, with a given perception summary: for replays
+  // of recorded sessions and the scenario tests' unguarded control cases.
   const SessionTick& tick(const core::OperatorInput& input, const core::Perception& perception);
 
   [[nodiscard]] double period() const { return period_; }
@@ -55,13 +68,17 @@ class Session {
   [[nodiscard]] core::Controller& controller() { return controller_; }
   [[nodiscard]] const SessionTick& last() const { return last_; }
   [[nodiscard]] const RobotReader& reader() const { return reader_; }
+  [[nodiscard]] core::SafetyLayer& safety() { return safety_; }
 
  private:
-  void update_arm_targets(double dt);
+  void begin_tick(const core::OperatorInput& input);
+  void update_arm_targets(const core::Commands& commands, double dt);
+  void send_and_advance();
 
   core::RobotPort& port_;
   double period_;
   core::Controller controller_;
+  core::SafetyLayer safety_;
   RobotReader reader_;
   std::array<ArmIk, core::kSideCount> ik_;
   core::JointStates joints_;
