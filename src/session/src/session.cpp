@@ -92,6 +92,9 @@ const SessionTick& Session::tick(const core::OperatorInput& input, const core::S
   last_.safety_applied = true;
   core::SafetyReport& report = last_.safety;
   const core::GateResult gated = safety_.gate(world, input, timing, report);
+  // The tick records what the controller was stepped with, so a recorded session replays
+  // through the controller bit for bit (eval::fill_tick_record).
+  last_.input = gated.input;
   last_.perception = gated.perception;
   last_.step = controller_.step(gated.input, observed_, gated.perception, last_.t);
   last_.commands = safety_.filter(world, last_.step.commands, report);

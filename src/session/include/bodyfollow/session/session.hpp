@@ -30,8 +30,8 @@ struct ArmIkReport {
 };
 
 struct SessionTick {
-  double t = 0.0;  // robot time at the start of the tick (the controller's t)
-  core::OperatorInput input;
+  double t = 0.0;             // robot time at the start of the tick (the controller's t)
+  core::OperatorInput input;  // as the controller saw it (after the safety gate when applied)
   core::RobotState robot;
   core::Perception perception;
   core::StepResult step;        // the controller's output (before the safety layer)
