@@ -30,10 +30,12 @@ add_library(bodyfollow_kdl INTERFACE)
 target_link_libraries(bodyfollow_kdl INTERFACE ${orocos_kdl_LIBRARIES})
 target_include_directories(bodyfollow_kdl SYSTEM INTERFACE ${orocos_kdl_INCLUDE_DIRS})
 
-# The operator display (src/gui): Cairo for drawing, libturbojpeg for streaming frames.
+# The operator display (src/gui): Cairo for drawing, libturbojpeg for streaming frames, SDL2
+# for the desktop operator's window.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
+pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
 
 # Boost's headers only, without the compiled libraries' targets (src/stats).
 add_library(bodyfollow_boost_math INTERFACE)

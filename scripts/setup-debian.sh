@@ -17,6 +17,8 @@ packages=(
   libmujoco-dev libqhull-dev libegl-dev libgl-dev libosmesa6-dev zlib1g-dev
   # operator display, encoders, desktop window
   libcairo2-dev libfontconfig-dev fonts-dejavu-core libturbojpeg0-dev libsdl2-dev ffmpeg xvfb
+  # desktop operator test and screenshot: real X key events (xdotool), window grab (xwd)
+  xdotool x11-apps
 )
 
 missing=()

@@ -6,6 +6,7 @@ add_executable(bodyfollow
   cmd_robot.cpp
   cmd_config.cpp
   cmd_sim.cpp
+  desktop_operator.cpp
   cmd_display.cpp
   cmd_explain.cpp
   cmd_analyze.cpp

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "bodyfollow/gui/desktop_window.hpp"
 #include "bodyfollow/gui/display_renderer.hpp"
 #include "bodyfollow/gui/example_states.hpp"
 #include "bodyfollow/gui/jpeg_encoder.hpp"
@@ -142,6 +143,15 @@ void add_display_commands(CLI::App& app) {
   video->add_option("--height", options->height, "Frame height (px)")->capture_default_str();
   video->add_flag("--headset-eye", options->headset_eye, "Use the per-eye headset layout");
   video->callback([options] { render_video(*options); });
+
+  auto* keys = display->add_subcommand(
+      "keys", "Print the desktop operator's key map as a Markdown table (docs/display.md)");
+  keys->callback([] {
+    std::printf("| keys | action |\n|---|---|\n");
+    for (const gui::DesktopKeyHelp& k : gui::desktop_key_help()) {
+      std::printf("| %s | %s |\n", k.keys, k.action);
+    }
+  });
 }
 
 }  // namespace bodyfollow::app

@@ -1,9 +1,11 @@
 // `bodyfollow sim`: run the simulated robot in a study scene headless: under the controller
-// (`--mode baseline|coupled`, with the scripted or an idle operator), or holding the home pose
-// or a scripted motion without it; write head-camera snapshots; regenerate the MJCF.
+// (`--mode baseline|coupled`, with the scripted, an idle or a desktop operator), or holding the
+// home pose or a scripted motion without it; write head-camera snapshots; regenerate the MJCF.
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -18,6 +20,7 @@
 #include "bodyfollow/sim/task_monitor.hpp"
 #include "commands.hpp"
 #include "data_paths.hpp"
+#include "desktop_operator.hpp"
 #include "scene_task.hpp"
 
 namespace bodyfollow::app {
@@ -98,16 +101,25 @@ void run_controlled(const SimOptions& o, const sim::SceneDescription& scene) {
     hand.tracked = true;
     hand.X_O_C = {{0.3, 0.0, 1.0}, {}};
   }
+  std::unique_ptr<DesktopOperator> desktop;
+  if (o.operator_kind == "desktop") desktop = std::make_unique<DesktopOperator>(model, 30.0);
+  core::OperatorInput person;
+  const bool realtime = o.realtime || desktop;  // a person needs the wall-clock pace
   sim::RealtimePacer pacer;
   double worst_lag = 0.0;
   const double start = loop.time();
   while (loop.time() - start < o.seconds) {
+    if (desktop && !desktop->read(o.control_period, person)) break;
     session::OperatorView view;
     view.t = loop.time();
     view.robot = loop.observe();
     view.p_W_object = object_position(task, robot.data());
     const bool use_script = o.operator_kind == "scripted" && !scripted.finished();
-    (void)loop.tick(use_script ? scripted.act(view) : idle, core::Perception{});
+    const session::SessionTick& tick = loop.tick(desktop      ? person
+                                                 : use_script ? scripted.act(view)
+                                                              : idle,
+                                                 core::Perception{});
+    if (desktop) desktop->show(tick, robot, config.controller, loop.time() - start);
     monitor.update(robot.data(), robot.time());
     for (const sim::TaskEvent& e : monitor.events()) {
       std::printf(
@@ -115,7 +127,7 @@ void run_controlled(const SimOptions& o, const sim::SceneDescription& scene) {
           sim::kTaskEventNames[static_cast<std::size_t>(e.kind)], e.object >= 0 ? " " : "",
           e.object >= 0 ? scene.objects[static_cast<std::size_t>(e.object)].name.c_str() : "");
     }
-    if (o.realtime) worst_lag = std::max(worst_lag, pacer.wait_until(robot.time()));
+    if (realtime) worst_lag = std::max(worst_lag, pacer.wait_until(robot.time()));
     if (monitor.task_complete() && scripted.finished()) break;
   }
   const core::RobotState& robot_state = loop.observe();
@@ -125,7 +137,8 @@ void run_controlled(const SimOptions& o, const sim::SceneDescription& scene) {
       o.scene.c_str(), o.mode.c_str(), o.operator_kind.c_str(), loop.time() - start,
       robot_state.odometry.x, robot_state.odometry.y, robot_state.odometry.yaw,
       monitor.task_complete() ? "complete" : "not complete",
-      o.realtime ? (", worst lag " + std::to_string(worst_lag) + " s").c_str() : "");
+      realtime ? (", worst lag " + std::to_string(worst_lag) + " s").c_str() : "");
+  if (desktop) desktop->print_summary(robot_state);
   write_snapshot(o, robot);
 }
 
@@ -193,8 +206,10 @@ void add_sim_command(CLI::App& app) {
       ->check(CLI::IsMember({"baseline", "coupled"}));
   cmd->add_option("--operator", options->operator_kind,
                   "With --mode: scripted (the demo's operator moves the scene's first object; "
-                  "it drives the body by coupled control only) or idle (tracked, still)")
-      ->check(CLI::IsMember({"scripted", "idle"}))
+                  "it drives the body by coupled control only), idle (tracked, still) or "
+                  "desktop (a person at a window: keys and mouse; paced to the wall clock and "
+                  "runs until Escape unless --seconds is given)")
+      ->check(CLI::IsMember({"scripted", "idle", "desktop"}))
       ->capture_default_str();
   cmd->add_option("--motion", options->motion,
                   "Without --mode: hold (home pose) or scripted (a base/torso/head motion, no "
@@ -219,7 +234,15 @@ void add_sim_command(CLI::App& app) {
                   "Regenerate the robot MJCF from the URDF into this file, then exit");
   cmd->add_flag("--write-scenes", options->write_scenes,
                 "Regenerate models/scenes/*.xml from their YAML descriptions, then exit");
-  cmd->callback([options] { run_sim(*options); });
+  cmd->callback([options, cmd] {
+    if (options->operator_kind == "desktop" && options->mode.empty()) {
+      throw std::runtime_error("sim: --operator desktop needs --mode baseline|coupled");
+    }
+    if (options->operator_kind == "desktop" && cmd->count("--seconds") == 0) {
+      options->seconds = std::numeric_limits<double>::infinity();
+    }
+    run_sim(*options);
+  });
 }
 
 }  // namespace bodyfollow::app

@@ -1,8 +1,10 @@
-# Operator display: renderer (Cairo), render thread, encoders (PNG, JPEG, MP4 via ffmpeg).
+# Operator display: renderer (Cairo), render thread, encoders (PNG, JPEG, MP4 via ffmpeg),
+# the desktop operator's window (SDL2).
 bodyfollow_module(gui
   SOURCES
     src/arm_markers.cpp
     src/desktop_input.cpp
+    src/desktop_window.cpp
     src/display_renderer.cpp
     src/display_thread.cpp
     src/draw_back_view.cpp
@@ -17,4 +19,4 @@ bodyfollow_module(gui
     src/session_snapshot.cpp
     src/view_geometry.cpp
   DEPENDS bodyfollow::core bodyfollow::kinematics Threads::Threads
-  PRIVATE_DEPENDS PkgConfig::CAIRO PkgConfig::TURBOJPEG)
+  PRIVATE_DEPENDS PkgConfig::CAIRO PkgConfig::TURBOJPEG PkgConfig::SDL2)

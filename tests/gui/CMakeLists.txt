@@ -10,3 +10,9 @@ bodyfollow_test(gui_tests
     desktop_input_test.cpp
     release_font_caches.cpp
   DEPENDS bodyfollow::gui PkgConfig::CAIRO PkgConfig::TURBOJPEG PkgConfig::FONTCONFIG)
+
+# The desktop operator under Xvfb: runs the bodyfollow program and types into its window.
+bodyfollow_test(desktop_operator_tests SOURCES desktop_operator_xvfb_test.cpp DEPENDS)
+target_compile_definitions(desktop_operator_tests
+                           PRIVATE BODYFOLLOW_BINARY="$<TARGET_FILE:bodyfollow>")
+add_dependencies(desktop_operator_tests bodyfollow)

@@ -1,5 +1,5 @@
 // The desktop operator's key mapping: a scripted key sequence gives the OperatorInput a
-// headset and controllers would (the window and the simulator loop are not written yet).
+// headset and controllers would (the SDL window itself: desktop_operator_xvfb_test.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -32,6 +32,32 @@ TEST(DesktopInput, HeldKeysMoveOnlyTheSelectedControllerAtTheConfiguredSpeed) {
   EXPECT_NEAR(r.z - right0.z, 0.10, 1e-9);
   EXPECT_EQ(in.hands[core::index(Side::left)].X_O_C.p, left0);
   EXPECT_TRUE(in.hands[0].tracked && in.hands[1].tracked && in.headset.tracked);
+}
+
+TEST(DesktopInput, RotationKeysTurnOnlyTheSelectedControllerAboutItsOwnAxes) {
+  DesktopInput desktop;
+  DesktopKeys keys;
+  keys.hand = Side::left;
+  keys.yaw_left = true;  // J for 1 s at 0.8 rad/s: +0.8 rad about z
+  core::OperatorInput in;
+  for (int i = 0; i < 100; ++i) in = desktop.step(keys, 0.01);
+  const core::Quat q = in.hands[core::index(Side::left)].X_O_C.q;
+  EXPECT_NEAR(q.w, std::cos(0.4), 1e-9);
+  EXPECT_NEAR(q.z, std::sin(0.4), 1e-9);
+  EXPECT_NEAR(q.x, 0.0, 1e-12);
+  EXPECT_NEAR(q.y, 0.0, 1e-12);
+  EXPECT_EQ(in.hands[core::index(Side::right)].X_O_C.q, core::Quat{});
+  // Then I (pitch up) for 0.5 s: about the turned controller's own -y axis, so the pointing
+  // axis rises (its z component grows) while staying turned left.
+  keys.yaw_left = false;
+  keys.pitch_up = true;
+  for (int i = 0; i < 50; ++i) in = desktop.step(keys, 0.01);
+  const core::Quat p = in.hands[core::index(Side::left)].X_O_C.q;
+  const double x_axis_z = 2.0 * (p.x * p.z - p.w * p.y);
+  const double x_axis_y = 2.0 * (p.x * p.y + p.w * p.z);
+  EXPECT_NEAR(x_axis_z, std::sin(0.4), 1e-9);
+  EXPECT_GT(x_axis_y, 0.5);
+  EXPECT_NEAR(p.w * p.w + p.x * p.x + p.y * p.y + p.z * p.z, 1.0, 1e-12);
 }
 
 TEST(DesktopInput, ButtonsAndTouchpadGoToTheSelectedController) {

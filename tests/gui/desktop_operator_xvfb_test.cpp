@@ -1,0 +1,131 @@
+// The desktop operator end to end under a real X server (issue 6, "Must show"): starts Xvfb,
+// runs `bodyfollow sim --mode baseline --operator desktop`, types a scripted key sequence
+// into its window with xdotool (XTest: real X key events, as a keyboard makes, not SDL's
+// own event queue), and checks the simulated robot moved as those keys ask.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+
+namespace {
+
+bool have(const char* program) {
+  return std::system((std::string("command -v ") + program + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+// Starts Xvfb on the first display number without a lock file or socket, and waits for
+// its socket to appear.
+struct Xvfb {
+  pid_t pid = -1;
+  std::string display;
+  Xvfb() {
+    int n = 90;
+    char lock[64], socket[64], name[16];
+    for (;; ++n) {
+      std::snprintf(lock, sizeof lock, "/tmp/.X%d-lock", n);
+      std::snprintf(socket, sizeof socket, "/tmp/.X11-unix/X%d", n);
+      if (n >= 190 || (access(lock, F_OK) != 0 && access(socket, F_OK) != 0)) break;
+    }
+    std::snprintf(name, sizeof name, ":%d", n);
+    pid = fork();
+    if (pid == 0) {
+      execlp("Xvfb", "Xvfb", name, "-screen", "0", "1280x720x24", "-nolisten", "tcp",
+             static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    for (int i = 0; i < 100; ++i) {
+      if (access(socket, F_OK) == 0) {
+        display = name;
+        return;
+      }
+      if (waitpid(pid, nullptr, WNOHANG) == pid) {
+        pid = -1;
+        return;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  }
+  ~Xvfb() {
+    if (pid > 0) {
+      kill(pid, SIGTERM);
+      waitpid(pid, nullptr, 0);
+    }
+  }
+};
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(DesktopOperatorXvfb, KeysDriveTheSimulatedRobot) {
+  if (!have("Xvfb")) GTEST_SKIP() << "Xvfb is not installed (Debian: apt-get install xvfb)";
+  ASSERT_TRUE(have("xdotool")) << "xdotool is needed to type into the window "
+                                  "(scripts/setup-debian.sh installs it)";
+  Xvfb x;
+  ASSERT_FALSE(x.display.empty()) << "Xvfb did not start";
+  setenv("DISPLAY", x.display.c_str(), 1);
+
+  const std::string out = testing::TempDir() + "desktop_operator_xvfb.txt";
+  const pid_t sim = fork();
+  if (sim == 0) {
+    if (std::freopen(out.c_str(), "w", stdout) == nullptr) _exit(126);
+    execl(BODYFOLLOW_BINARY, BODYFOLLOW_BINARY, "sim", "--scene", "training", "--mode", "baseline",
+          "--operator", "desktop", "--seconds", "60", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  ASSERT_GT(sim, 0);
+  // Wait for the window, focus it, then: left controller (1), touchpad up held 2 s (baseline:
+  // base forward); right controller (2), grip (arm control on), W held 1.5 s (hand forward);
+  // Escape quits.
+  const int typed = std::system(
+      "wid=$(timeout 30 xdotool search --sync --name 'bodyfollow desktop operator' | head -1) "
+      "&& [ -n \"$wid\" ] && xdotool windowfocus --sync \"$wid\" sleep 1 "
+      "key 1 keydown Up sleep 2 keyup Up "
+      "key 2 key g sleep 0.5 keydown w sleep 1.5 keyup w sleep 0.5 key Escape");
+  int status = 0;
+  for (int i = 0; i < 300 && waitpid(sim, &status, WNOHANG) == 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  if (waitpid(sim, &status, WNOHANG) == 0) {
+    kill(sim, SIGKILL);
+    waitpid(sim, &status, 0);
+    FAIL() << "the sim did not quit on Escape; output:\n" << read_file(out);
+  }
+  const std::string text = read_file(out);
+  ASSERT_EQ(typed, 0) << "xdotool failed; sim output:\n" << text;
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << text;
+
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(text, m, std::regex(R"(base at \(([-0-9.]+), ([-0-9.]+),)")))
+      << text;
+  const double x_base = std::stod(m[1]), y_base = std::stod(m[2]);
+  // 2 s of the left touchpad fully forward: the base drives forward (odometry starts at 0).
+  EXPECT_GT(x_base, 0.1) << text;
+  EXPECT_LT(std::abs(y_base), 0.5 * x_base) << text;
+
+  ASSERT_TRUE(std::regex_search(
+      text, m,
+      std::regex(
+          R"(right end effector in base: \(([-0-9.]+), [-0-9.]+, [-0-9.]+\) -> \(([-0-9.]+), [-0-9.]+, [-0-9.]+\), moved ([-0-9.]+) m)")))
+      << text;
+  // 1.5 s of W at 0.25 m/s after the grip: the right hand went forward (the arm follows).
+  EXPECT_GT(std::stod(m[2]) - std::stod(m[1]), 0.1) << text;
+  ASSERT_TRUE(
+      std::regex_search(text, m, std::regex(R"(left end effector in base: .* moved ([-0-9.]+) m)")))
+      << text;
+  EXPECT_LT(std::stod(m[1]), 0.02) << "the left arm was never gripped; " << text;
+}
+
+}  // namespace
