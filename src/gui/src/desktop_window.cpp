@@ -209,7 +209,8 @@ void draw_overlay(cairo_t* cr, int width, int height, bool help, core::Side hand
   std::snprintf(status, sizeof status, "controller: %s   |   F1/H: key help   |   Esc: quit",
                 hand == core::Side::left ? "LEFT (1)" : "RIGHT (2)");
   const double status_w = paint::text_width(cr, status, size, true) + 24.0 * s;
-  const PixelRect bar{0.5 * (width - status_w), height - 36.0 * s, status_w, 28.0 * s};
+  // Top, right of the task timer, clear of the display's own panels.
+  const PixelRect bar{470.0 * s, 12.0 * s, status_w, 28.0 * s};
   paint::panel(cr, bar, 0.7);
   paint::set(cr, paint::kText);
   (void)paint::text(cr, bar.x + 12.0 * s, bar.y + 19.0 * s, status, size, true);
