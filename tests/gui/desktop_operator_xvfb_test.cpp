@@ -8,10 +8,10 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -107,25 +107,36 @@ TEST(DesktopOperatorXvfb, KeysDriveTheSimulatedRobot) {
   ASSERT_EQ(typed, 0) << "xdotool failed; sim output:\n" << text;
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << text;
 
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(text, m, std::regex(R"(base at \(([-0-9.]+), ([-0-9.]+),)")))
+  // The lines the sim prints at exit (apps/bodyfollow/desktop_operator.cpp, cmd_sim.cpp),
+  // read with sscanf: std::regex trips GCC 12's -Wmaybe-uninitialized under the sanitizers.
+  const auto line_from = [&](const char* marker) {
+    const std::size_t at = text.find(marker);
+    return at == std::string::npos ? std::string() : text.substr(at);
+  };
+  double x_base = 0.0, y_base = 0.0;
+  ASSERT_EQ(std::sscanf(line_from("base at (").c_str(), "base at (%lf, %lf,", &x_base, &y_base), 2)
       << text;
-  const double x_base = std::stod(m[1]), y_base = std::stod(m[2]);
   // 2 s of the left touchpad fully forward: the base drives forward (odometry starts at 0).
   EXPECT_GT(x_base, 0.1) << text;
   EXPECT_LT(std::abs(y_base), 0.5 * x_base) << text;
 
-  ASSERT_TRUE(std::regex_search(
-      text, m,
-      std::regex(
-          R"(right end effector in base: \(([-0-9.]+), [-0-9.]+, [-0-9.]+\) -> \(([-0-9.]+), [-0-9.]+, [-0-9.]+\), moved ([-0-9.]+) m)")))
+  double r0[3], r1[3], r_moved = 0.0;
+  ASSERT_EQ(
+      std::sscanf(line_from("right end effector in base:").c_str(),
+                  "right end effector in base: (%lf, %lf, %lf) -> (%lf, %lf, %lf), moved %lf m",
+                  &r0[0], &r0[1], &r0[2], &r1[0], &r1[1], &r1[2], &r_moved),
+      7)
       << text;
   // 1.5 s of W at 0.25 m/s after the grip: the right hand went forward (the arm follows).
-  EXPECT_GT(std::stod(m[2]) - std::stod(m[1]), 0.1) << text;
-  ASSERT_TRUE(
-      std::regex_search(text, m, std::regex(R"(left end effector in base: .* moved ([-0-9.]+) m)")))
+  EXPECT_GT(r1[0] - r0[0], 0.1) << text;
+  double l0[3], l1[3], l_moved = 0.0;
+  ASSERT_EQ(
+      std::sscanf(line_from("left end effector in base:").c_str(),
+                  "left end effector in base: (%lf, %lf, %lf) -> (%lf, %lf, %lf), moved %lf m",
+                  &l0[0], &l0[1], &l0[2], &l1[0], &l1[1], &l1[2], &l_moved),
+      7)
       << text;
-  EXPECT_LT(std::stod(m[1]), 0.02) << "the left arm was never gripped; " << text;
+  EXPECT_LT(l_moved, 0.02) << "the left arm was never gripped; " << text;
 }
 
 }  // namespace
