@@ -81,6 +81,10 @@ TEST(DesktopOperatorXvfb, KeysDriveTheSimulatedRobot) {
   const pid_t sim = fork();
   if (sim == 0) {
     if (std::freopen(out.c_str(), "w", stdout) == nullptr) _exit(126);
+    // In the sanitizer build, LeakSanitizer reports what libdbus (through SDL), fontconfig
+    // and Mesa keep at exit; those are not ours, so the child runs without leak detection
+    // (AddressSanitizer's other checks stay on; the unit tests check our code for leaks).
+    setenv("ASAN_OPTIONS", "detect_leaks=0:abort_on_error=1", 1);
     execl(BODYFOLLOW_BINARY, BODYFOLLOW_BINARY, "sim", "--scene", "training", "--mode", "baseline",
           "--operator", "desktop", "--seconds", "60", static_cast<char*>(nullptr));
     _exit(127);
