@@ -96,8 +96,11 @@ TEST(DesktopOperatorXvfb, KeysDriveTheSimulatedRobot) {
   const int typed = std::system(
       "wid=$(timeout 30 xdotool search --sync --name 'bodyfollow desktop operator' | head -1) "
       "&& [ -n \"$wid\" ] && xdotool windowfocus --sync \"$wid\" sleep 1 "
-      "key 1 keydown Up sleep 2 keyup Up "
-      "key 2 key g sleep 0.5 keydown w sleep 1.5 keyup w sleep 0.5 key Escape");
+      // Keys are held 0.3 s rather than tapped: a tap shorter than one display frame can be
+      // missed when the machine is loaded (the window reads key levels once per frame).
+      "keydown 1 sleep 0.3 keyup 1 keydown Up sleep 2 keyup Up "
+      "keydown 2 sleep 0.3 keyup 2 keydown g sleep 0.3 keyup g sleep 0.5 "
+      "keydown w sleep 1.5 keyup w sleep 0.5 key Escape");
   int status = 0;
   for (int i = 0; i < 300 && waitpid(sim, &status, WNOHANG) == 0; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
