@@ -97,8 +97,7 @@ void run_demo(const DemoOptions& o) {
     mp4.frames_per_second = o.fps;
     video = std::make_unique<gui::Mp4Writer>(out / "operator_view.mp4", mp4);
   }
-  core::RgbImage camera;
-  core::LaserScan front, rear;
+  gui::PortSensors sensors;
   std::printf("bodyfollow demo: scene %s, coupled control, scripted operator moving the %s\n",
               o.scene.c_str(), task.object.c_str());
 
@@ -132,16 +131,8 @@ void run_demo(const DemoOptions& o) {
       print_trace(tick, operator_.phase(), operator_config.hand);
     const bool phase_changed = operator_.phase() != phase;
     if (tick.t >= next_frame || phase_changed) {
-      if (robot.read_head_camera(camera) == core::PortStatus::ok) {
-        snapshot.camera.width = camera.width;
-        snapshot.camera.height = camera.height;
-        snapshot.camera.rgb = camera.rgb;
-      }
+      sensors.read_into(robot, builder, snapshot);
       builder.fill(tick.robot, tick.step, tick.perception, config.controller, snapshot);
-      if (robot.read_laser(core::LaserId::front, front) != core::PortStatus::unavailable &&
-          robot.read_laser(core::LaserId::rear, rear) != core::PortStatus::unavailable) {
-        builder.set_lasers(front, rear, 3.0, snapshot);
-      }
       snapshot.task_elapsed_s = tick.t - start;
       ++snapshot.sequence;
       const gui::FrameView frame = renderer.render(snapshot);

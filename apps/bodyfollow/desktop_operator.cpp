@@ -25,16 +25,8 @@ void DesktopOperator::show(const session::SessionTick& tick, core::RobotPort& ro
   }
   if (tick.t < next_frame_) return;
   next_frame_ = tick.t + frame_period_;
-  if (robot.read_head_camera(camera_) == core::PortStatus::ok) {
-    snapshot_.camera.width = camera_.width;
-    snapshot_.camera.height = camera_.height;
-    snapshot_.camera.rgb = camera_.rgb;
-  }
+  sensors_.read_into(robot, builder_, snapshot_);
   builder_.fill(tick.robot, tick.step, tick.perception, config, snapshot_);
-  if (robot.read_laser(core::LaserId::front, front_) != core::PortStatus::unavailable &&
-      robot.read_laser(core::LaserId::rear, rear_) != core::PortStatus::unavailable) {
-    builder_.set_lasers(front_, rear_, 3.0, snapshot_);
-  }
   snapshot_.task_elapsed_s = elapsed;
   ++snapshot_.sequence;
   window_.show(renderer_.render(snapshot_));

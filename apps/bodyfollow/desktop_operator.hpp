@@ -34,8 +34,7 @@ class DesktopOperator {
   gui::DisplayRenderer renderer_;
   gui::SessionSnapshotBuilder builder_;
   gui::DisplaySnapshot snapshot_;
-  core::RgbImage camera_;
-  core::LaserScan front_, rear_;
+  gui::PortSensors sensors_;
   double frame_period_;
   double next_frame_ = 0.0;
   bool have_start_ = false;

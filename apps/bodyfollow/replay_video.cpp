@@ -59,8 +59,7 @@ ReplayVideoResult render_replay_video(const eval::Session& session,
   gui::Mp4Options options;
   options.frames_per_second = fps;
   gui::Mp4Writer video(mp4, options);
-  core::RgbImage camera;
-  core::LaserScan front, rear;
+  gui::PortSensors sensors;
   core::JointStates joints;
   core::BaseOdometryState odometry;
   ReplayVideoResult result;
@@ -86,16 +85,8 @@ ReplayVideoResult render_replay_video(const eval::Session& session,
         std::max(result.max_base_difference,
                  std::hypot(odometry.x - r.robot.odometry.x, odometry.y - r.robot.odometry.y));
     if (r.t >= next_frame) {
-      if (robot.read_head_camera(camera) == core::PortStatus::ok) {
-        snapshot.camera.width = camera.width;
-        snapshot.camera.height = camera.height;
-        snapshot.camera.rgb = camera.rgb;
-      }
+      sensors.read_into(robot, builder, snapshot);
       builder.fill(r.robot, r.result, r.perception, controller, snapshot);
-      if (robot.read_laser(core::LaserId::front, front) != core::PortStatus::unavailable &&
-          robot.read_laser(core::LaserId::rear, rear) != core::PortStatus::unavailable) {
-        builder.set_lasers(front, rear, 3.0, snapshot);
-      }
       snapshot.task_elapsed_s = r.t - start;
       if (!video.write(renderer.render(snapshot))) {
         throw std::runtime_error("replay --video: " + video.error());

@@ -207,4 +207,17 @@ void SessionSnapshotBuilder::set_lasers(const core::LaserScan& front, const core
   }
 }
 
+void PortSensors::read_into(core::RobotPort& port, const SessionSnapshotBuilder& builder,
+                            DisplaySnapshot& out) {
+  if (port.read_head_camera(camera_) == core::PortStatus::ok) {
+    out.camera.width = camera_.width;
+    out.camera.height = camera_.height;
+    out.camera.rgb = camera_.rgb;
+  }
+  if (port.read_laser(core::LaserId::front, front_) != core::PortStatus::unavailable &&
+      port.read_laser(core::LaserId::rear, rear_) != core::PortStatus::unavailable) {
+    builder.set_lasers(front_, rear_, 3.0, out);
+  }
+}
+
 }  // namespace bodyfollow::gui

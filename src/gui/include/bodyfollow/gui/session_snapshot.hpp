@@ -35,6 +35,18 @@ class SessionSnapshotBuilder {
   std::array<kinematics::Pose, 2> X_B_laser_;  // front, rear
 };
 
+// The head-camera image and the laser mini-map of a frame, read from a robot port into
+// buffers kept from frame to frame (the demo, the desktop operator and replay share it).
+class PortSensors {
+ public:
+  void read_into(core::RobotPort& port, const SessionSnapshotBuilder& builder,
+                 DisplaySnapshot& out);
+
+ private:
+  core::RgbImage camera_;
+  core::LaserScan front_, rear_;
+};
+
 // The indicator's text for a step: which rule moves the body and why (empty when none).
 void describe_coupling(const core::Explanation& why, CouplingIndicator& out);
 
