@@ -159,11 +159,12 @@ controller:
     # number, m, -1.0 .. 1.5
     x_min: 0.1
 
-    # Above it the base drives forward (eq. 5). Not in the paper; 0.60 m, about 0.64 m ahead of the
-    # shoulders (x -0.036) of arms that reach 0.6-0.8 m: near full extension, before the arm
-    # straightens into a singularity.
+    # Above it the base drives forward (eq. 5). Not in the paper; 0.70 m, about 0.74 m ahead of the
+    # shoulders (x -0.036), 78 % of the arm's 0.94 m from shoulder to grasp frame: before it
+    # straightens into a singularity, and 0.15 m past the edge of a table the base may come to
+    # (front 0.36 m + safety stop 0.15 m + 0.04 m).
     # number, m, -1.0 .. 1.5
-    x_max: 0.6
+    x_max: 0.7
 
     # Below it the base drives right (eq. 5). Not in the paper; -0.50 m, about 0.31 m outboard of
     # the right shoulder (y -0.19).

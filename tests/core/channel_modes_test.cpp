@@ -79,7 +79,7 @@ TEST(Perception, BlockedDirectionIsZeroedAndReported) {
   rig.perception.blocked.forward = true;
   rig.perception.blocked.turn_left = true;
   rig.head_to(0.7, 0.0);
-  const StepResult r = rig.activate_at(Side::left, {0.65, 0.2, 0.75});
+  const StepResult r = rig.activate_at(Side::left, {0.75, 0.2, 0.75});
   EXPECT_EQ(r.commands.base.vx, 0.0);
   EXPECT_TRUE(r.explanation.base_vx.blocked);
   EXPECT_EQ(r.explanation.base_vx.rule, Rule::eq5_arm_reach);  // what wanted to move it

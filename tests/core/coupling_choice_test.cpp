@@ -51,7 +51,7 @@ enum class Zone { inside, above, below };
 constexpr std::array<Zone, 3> kZones{Zone::inside, Zone::above, Zone::below};
 
 double x_in(Zone z) {
-  return z == Zone::inside ? 0.3 : (z == Zone::above ? 0.65 : 0.05);
+  return z == Zone::inside ? 0.3 : (z == Zone::above ? 0.75 : 0.05);
 }
 double y_in(Zone z, Side side) {
   if (z == Zone::above) return 0.55;
@@ -104,7 +104,7 @@ TEST(Eq7, PriorityOrderHoldsForEveryCombinationOfBoundaries) {
 
 TEST(Eq7, SidewaysWinsOverForward) {
   Rig rig;
-  const StepResult r = rig.activate_at(Side::left, {0.65, 0.55, 0.75});
+  const StepResult r = rig.activate_at(Side::left, {0.75, 0.55, 0.75});
   EXPECT_EQ(r.commands.base.vx, 0.0);
   EXPECT_DOUBLE_EQ(r.commands.base.vy, 0.10);
   EXPECT_EQ(r.explanation.base_vy.rule, Rule::eq7_priority);
@@ -121,7 +121,7 @@ TEST(Eq7, BackwardWinsOverSideways) {
 
 TEST(Eq7, OpposingSidewaysCandidatesHoldTheBase) {
   Rig rig;
-  static_cast<void>(rig.activate_at(Side::left, {0.65, 0.55, 0.75}));
+  static_cast<void>(rig.activate_at(Side::left, {0.75, 0.55, 0.75}));
   const StepResult r = rig.activate_at(Side::right, {0.3, -0.55, 0.75});
   EXPECT_EQ(r.commands.base.vx, 0.0);
   EXPECT_EQ(r.commands.base.vy, 0.0);

@@ -1,5 +1,5 @@
 // Eqs. 4-5: manipulation-centred coupling through the controller's step. Default region in
-// base_footprint: x [0.10, 0.60], y [-0.50, 0.50], z [0.50, 1.00] m.
+// base_footprint: x [0.10, 0.70], y [-0.50, 0.50], z [0.50, 1.00] m.
 #include <gtest/gtest.h>
 
 #include "controller_rig.hpp"
@@ -55,14 +55,14 @@ TEST(Eq4, HomePoseIsInsideTheRegion) {
 
 TEST(Eq5, PastXmaxDrivesForward) {
   Rig rig;
-  const StepResult r = rig.activate_at(Side::left, {0.65, 0.2, 0.75});
+  const StepResult r = rig.activate_at(Side::left, {0.75, 0.2, 0.75});
   EXPECT_DOUBLE_EQ(r.commands.base.vx, 0.10);
   EXPECT_EQ(r.commands.base.vy, 0.0);
   EXPECT_EQ(r.explanation.base_vx.rule, Rule::eq5_arm_reach);
   EXPECT_EQ(r.explanation.base_vx.cause.boundary, Boundary::x_max);
   EXPECT_EQ(r.explanation.base_vx.cause.arm, Side::left);
-  EXPECT_DOUBLE_EQ(r.explanation.base_vx.cause.signal, 0.65);
-  EXPECT_DOUBLE_EQ(r.explanation.base_vx.cause.threshold, 0.60);
+  EXPECT_DOUBLE_EQ(r.explanation.base_vx.cause.signal, 0.75);
+  EXPECT_DOUBLE_EQ(r.explanation.base_vx.cause.threshold, 0.70);
 }
 
 TEST(Eq5, BelowXminDrivesBackward) {
@@ -89,7 +89,7 @@ TEST(Eq5, BelowYminDrivesRight) {
 
 TEST(Eq5, BackwardWinsOverForward) {
   Rig rig;
-  static_cast<void>(rig.activate_at(Side::left, {0.65, 0.2, 0.75}));      // forward
+  static_cast<void>(rig.activate_at(Side::left, {0.75, 0.2, 0.75}));      // forward
   const StepResult r = rig.activate_at(Side::right, {0.05, -0.2, 0.75});  // backward
   EXPECT_DOUBLE_EQ(r.commands.base.vx, -0.10);
   EXPECT_EQ(r.commands.base.vy, 0.0);
@@ -101,20 +101,20 @@ TEST(Eq5, BackwardWinsOverForward) {
 TEST(Eq5, SlowModeUsesSlowTranslationSpeed) {
   Rig rig;
   rig.perception.base_mode = BaseSpeedMode::slow;
-  EXPECT_DOUBLE_EQ(rig.activate_at(Side::left, {0.65, 0.2, 0.75}).commands.base.vx, 0.03);
+  EXPECT_DOUBLE_EQ(rig.activate_at(Side::left, {0.75, 0.2, 0.75}).commands.base.vx, 0.03);
 }
 
 TEST(Eq5, RegionReadsTheTargetByDefaultOrTheMeasuredPose) {
-  // The hand is pushed 0.5 m forward: the target passes x_max while the arm (IK) lags.
+  // The hand is pushed 0.6 m forward: the target passes x_max while the arm (IK) lags.
   Rig rig;
   static_cast<void>(rig.activate_at(Side::left, kHomeLeft));
-  EXPECT_DOUBLE_EQ(rig.move_hand(Side::left, {0.5, 0.0, 0.0}).commands.base.vx, 0.10);
+  EXPECT_DOUBLE_EQ(rig.move_hand(Side::left, {0.6, 0.0, 0.0}).commands.base.vx, 0.10);
 
   ControllerConfig measured;
   measured.manipulation_coupling.signal = ArmSignal::measured;
   Rig lagging(measured);
   static_cast<void>(lagging.activate_at(Side::left, kHomeLeft));
-  EXPECT_EQ(lagging.move_hand(Side::left, {0.5, 0.0, 0.0}).commands.base.vx, 0.0);
+  EXPECT_EQ(lagging.move_hand(Side::left, {0.6, 0.0, 0.0}).commands.base.vx, 0.0);
 }
 
 }  // namespace

@@ -26,7 +26,7 @@ const std::vector<InputRow> kRecording{
     {0.3, 0.4, false, 0.3, false},  // back inside
     {0.4, 0.4, true, 0.3, false},   // grip: the left arm activates at its home pose
     {0.5, 0.4, false, 0.6, false},  // hand +0.3 m: target x 0.474, inside
-    {0.6, 0.4, false, 0.8, false},  // hand +0.5 m: target x 0.674 > x_max 0.60
+    {0.6, 0.4, false, 0.9, false},  // hand +0.6 m: target x 0.774 > x_max 0.70
     {0.7, 0.4, false, 0.6, false},  // back: inside
     {0.8, 0.4, false, 0.6, true},   // torso press
     {0.9, 0.4, false, 0.6, false},  // released
@@ -70,7 +70,7 @@ const std::vector<ExpectedRow> kExpected{
      0.15,
      Rule::none,
      ArmMode::active,
-     kHomeX + 0.5,
+     kHomeX + 0.6,
      {}},
     {0.4, 0.0, Rule::none, 0.0, Rule::none, 0.15, Rule::none, ArmMode::active, kHomeX + 0.3, {}},
     {0.4,
@@ -145,8 +145,8 @@ TEST(ScriptedSequence, ProducesExactlyTheExpectedCommandsAndExplanations) {
   EXPECT_EQ(reach.rule, Rule::eq5_arm_reach);
   EXPECT_EQ(reach.arm, Side::left);
   EXPECT_EQ(reach.boundary, Boundary::x_max);
-  EXPECT_NEAR(reach.signal, kHomeX + 0.5, 1e-12);
-  EXPECT_DOUBLE_EQ(reach.threshold, 0.60);
+  EXPECT_NEAR(reach.signal, kHomeX + 0.6, 1e-12);
+  EXPECT_DOUBLE_EQ(reach.threshold, 0.70);
   EXPECT_DOUBLE_EQ(reach.value, 0.10);
   EXPECT_EQ(results[6].explanation.reach.active, 1);
 

@@ -53,7 +53,7 @@ TEST(TableI, Arms_CoupledEndEffectorAlsoDrivesTorsoAndBaseTranslation) {
   for (Rig* rig : {&coupled, &baseline}) {
     static_cast<void>(rig->activate_at(Side::left, kHomeLeft));
   }
-  const Vec3 push{0.5, 0.0, 0.4};  // x 0.674 > 0.60, z 1.091 > 1.00
+  const Vec3 push{0.6, 0.0, 0.4};  // x 0.774 > 0.70, z 1.091 > 1.00
   const StepResult c = coupled.move_hand(Side::left, push);
   const StepResult b = baseline.move_hand(Side::left, push);
   EXPECT_DOUBLE_EQ(c.commands.base.vx, 0.10);

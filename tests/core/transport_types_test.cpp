@@ -11,7 +11,7 @@ namespace bodyfollow::core {
 namespace {
 
 template <class T>
-constexpr bool plain = std::is_trivially_copyable_v<T> && std::is_standard_layout_v<T>;
+constexpr bool plain = std::is_trivially_copyable_v<T>&& std::is_standard_layout_v<T>;
 
 static_assert(plain<OperatorInput>);
 static_assert(plain<RobotState>);

@@ -26,6 +26,11 @@ target_link_libraries(trial_completion PRIVATE bodyfollow::eval)
 target_compile_definitions(trial_completion PRIVATE BODYFOLLOW_SOURCE_DIR="${BODYFOLLOW_SOURCE_DIR}")
 bodyfollow_apply_flags(trial_completion)
 
+add_executable(trial_trace trial_trace_main.cpp)
+target_link_libraries(trial_trace PRIVATE bodyfollow::eval)
+target_compile_definitions(trial_trace PRIVATE BODYFOLLOW_SOURCE_DIR="${BODYFOLLOW_SOURCE_DIR}")
+bodyfollow_apply_flags(trial_trace)
+
 # Trials on the MuJoCo scenes: slow, labelled `trial` to run alone (`ctest -L trial`).
 add_executable(trial_runner_test trial_runner_test.cpp)
 target_link_libraries(trial_runner_test PRIVATE bodyfollow::eval GTest::gtest GTest::gtest_main)

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "bodyfollow/eval/participant_profile.hpp"
+#include "bodyfollow/eval/study_protocol.hpp"
 #include "bodyfollow/eval/trial_runner.hpp"
 
 int main(int argc, char** argv) {
@@ -34,6 +35,9 @@ int main(int argc, char** argv) {
       spec.participant = seed;
       spec.seed = static_cast<std::uint64_t>(seed);
       spec.profile = eval::sample_participant_profile(spec.seed);
+      // The study's time limits (Phase II runs longer).
+      if (spec.phase == "II")
+        spec.time_limit_s = eval::StudyProtocolOptions{}.phase_two_time_limit_s;
       spec.data_dir = BODYFOLLOW_SOURCE_DIR;
       spec.log_path = dir / (task + "_" + interface + "_" + std::to_string(seed) + ".bflog");
       std::filesystem::remove(spec.log_path);

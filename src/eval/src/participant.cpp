@@ -60,8 +60,12 @@ constexpr double kLateral = 0.25;           // m the object stands to the hand's
 constexpr double kGripperWait = 1.0;        // s the fingers take to close or open
 constexpr double kHomeWait = 3.0;           // s the arm takes to go home
 constexpr double kArrive = 0.02;            // m: a waypoint is reached
-constexpr int kMaxCorrections = 8;          // re-aims of one waypoint before moving the body
-constexpr int kMaxBodyRetries = 3;          // body re-positionings for one waypoint
+// m: a waypoint where precision does not matter (lifted, pulled back, held, above the place,
+// backing off) is left from this close once two corrections have not got nearer; the
+// tracking IK can stop a centimetre or two short near the arm's limits.
+constexpr double kLoose = 0.05;
+constexpr int kMaxCorrections = 8;  // re-aims of one waypoint before moving the body
+constexpr int kMaxBodyRetries = 3;  // body re-positionings for one waypoint
 
 Eigen::Vector3d to_base(const core::BaseOdometry& base, const core::Vec3& p_W) {
   const Eigen::Vector3d d(p_W.x - base.x, p_W.y - base.y, p_W.z);
@@ -101,6 +105,7 @@ struct SimulatedParticipant::State {
     step_started = t;
     corrections = 0;
     waypoint_set = false;
+    place_planned = false;
   }
 
   std::vector<ObjectTask> plan;
@@ -121,6 +126,7 @@ struct SimulatedParticipant::State {
   int corrections = 0;
   int body_retries = 0;
   bool waypoint_set = false;
+  bool place_planned = false;  // stow: the place and its stand are chosen
   bool started = false;
   core::Side side = core::Side::right;
   core::Vec3 grasp_W{};   // grasp frame at the grasp, W
@@ -181,8 +187,9 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
   };
 
   // A waypoint of the hand: reached, or re-aimed, or (unreachable from here) the body moves.
+  // best_effort: after two corrections, go on from within `loose` of the waypoint.
   const auto hand_to = [&](const core::Vec3& p_W, const core::Vec3& a_W, Step next,
-                           bool best_effort = false) {
+                           bool best_effort = false, double loose = 1.0) {
     const core::Pose goal = goal_B(p_W, a_W);
     if (!s.waypoint_set) {
       s.hand.reach(goal, t, robot);
@@ -195,7 +202,7 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
       s.body_retries = 0;
       s.enter(next, t);
       s.ready_at = t + sample_simple_reaction_s(s.profile, s.rng);
-    } else if (best_effort && s.corrections >= 2) {
+    } else if (best_effort && s.corrections >= 2 && error <= loose) {
       s.enter(next, t);  // close enough to go on from
     } else if (s.corrections < kMaxCorrections) {
       ++s.corrections;
@@ -212,6 +219,7 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
     }
   };
 
+  s.body.set_carrying(s.step >= Step::lift && s.step <= Step::lower);
   s.body.begin_tick(t, robot, view.safety, s.action.modes, s.hand);
   if (t >= s.ready_at && !s.body.busy()) {
     switch (s.step) {
@@ -220,9 +228,13 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
         break;
       case Step::activate: {
         // The hand on the object's side; the arm takes the controller.
-        const Eigen::Vector3d p = to_base(base, object);
-        s.side = p.y() >= 0.0 ? core::Side::left : core::Side::right;
-        s.hand.set_side(s.side);
+        // Chosen once, before the grip: an object dead ahead must not flip the choice between
+        // ticks as the base settles (the grip would latch one arm and the hand drive the other).
+        if (!s.hand.active() && !s.hand.pressing(t)) {
+          const Eigen::Vector3d p = to_base(base, object);
+          s.side = p.y() >= 0.0 ? core::Side::left : core::Side::right;
+          s.hand.set_side(s.side);
+        }
         if (!s.hand.active()) {
           s.hand.press_grip(t);
         } else if (!s.hand.pressing(t)) {
@@ -237,6 +249,7 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
         s.approach = {std::cos(base.yaw), std::sin(base.yaw), 0.0};
         s.grasp_W = {object.x - kPadReach * s.approach.x, object.y - kPadReach * s.approach.y,
                      object.z + kGraspHeight};
+        s.body.raise_for(s.grasp_W.z);  // the torso to the grasp's height first
         s.enter(Step::ready, t);
         break;
       case Step::ready: {
@@ -273,35 +286,45 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
         break;
       case Step::lift:
         hand_to({s.grasp_W.x, s.grasp_W.y, s.grasp_W.z + (task.covered ? 0.04 : 0.10)}, s.approach,
-                Step::pull_back);
+                Step::pull_back, true, kLoose);
         break;
       case Step::pull_back: {
-        const double back = task.covered ? 0.15 : 0.0;
+        // From under a board: until the fingertips are clear of its front edge.
+        const double back = task.covered ? 0.22 : 0.0;
         hand_to({s.grasp_W.x - back * s.approach.x, s.grasp_W.y - back * s.approach.y,
                  s.grasp_W.z + (task.covered ? 0.04 : 0.10)},
-                s.approach, Step::stow);
+                s.approach, Step::stow, true, kLoose);
         break;
       }
       case Step::stow: {
         // Plan the place from here, then hold the object close and high enough to pass over
         // the target's edge while the body moves.
-        if (!s.waypoint_set) {
+        const double lifted = s.grasp_W.z + (task.covered ? 0.04 : 0.10);
+        if (!s.place_planned) {
           const auto [pose, edge] = s.body.best_place_stand(
               task, kReach, s.side == core::Side::left ? kLateral : -kLateral);
           s.stand = pose;
+          s.place_approach = {std::cos(pose[2]), std::sin(pose[2]), 0.0};
           const core::Vec3 p = place_point(task, edge, {pose[0], pose[1]});
           s.place_W = {p.x - kPadReach * s.place_approach.x, p.y - kPadReach * s.place_approach.y,
                        p.z + kGraspHeight};
+          // The torso to the place's height first, while the object is held where it was
+          // lifted to (the hand rises with the torso).
+          s.body.raise_for(s.place_W.z + 0.04);
+          s.place_planned = true;
+          break;
         }
         // High enough to pass over the target's edge, inside the workspace region (so the
-        // body does not move by it).
-        // (and never lower than it was lifted: the object would meet its support's edge).
-        const double lifted = s.grasp_W.z + (task.covered ? 0.04 : 0.10);
-        const double z = std::min(0.97, std::max(lifted, s.place_W.z + 0.06));
-        const Eigen::Vector3d held(0.45, s.side == core::Side::left ? 0.2 : -0.2, z);
+        // body does not move by it), and never lower than it was lifted (the object would
+        // meet its support's edge); no higher than the arm comfortably reaches.
+        const double z =
+            std::min(0.92 + (robot.torso - 0.15), std::max(lifted, s.place_W.z + 0.06));
+        // 0.5 m ahead: nearer the body at shoulder height the arm folds against its limits.
+        const Eigen::Vector3d held(0.50, s.side == core::Side::left ? 0.2 : -0.2, z);
         const Eigen::Vector3d W = Eigen::Vector3d(base.x, base.y, 0.0) +
                                   Eigen::AngleAxisd(base.yaw, Eigen::Vector3d::UnitZ()) * held;
-        hand_to(core::to_vec3(W), s.approach, Step::go_to_target);
+        // Held, not placed: a few centimetres off is enough.
+        hand_to(core::to_vec3(W), s.approach, Step::go_to_target, true, kLoose);
         if (s.step == Step::go_to_target) start_body(s.stand);
         break;
       }
@@ -309,19 +332,21 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
         s.enter(Step::insert, t);
         break;
       case Step::insert:
-        hand_to({s.place_W.x, s.place_W.y, s.place_W.z + 0.04}, s.place_approach, Step::lower);
+        hand_to({s.place_W.x, s.place_W.y, s.place_W.z + 0.04}, s.place_approach, Step::lower, true,
+                kLoose);
         break;
       case Step::lower:
-        hand_to(s.place_W, s.place_approach, Step::open);
+        // Released from a little above if the arm stops short: the object drops that far.
+        hand_to(s.place_W, s.place_approach, Step::open, true, 0.03);
         break;
       case Step::back_off:
         hand_to({s.place_W.x, s.place_W.y, s.place_W.z + kReleaseLift}, s.place_approach,
-                Step::withdraw);
+                Step::withdraw, true, kLoose);
         break;
       case Step::withdraw:
         hand_to({s.place_W.x - kWithdraw * s.place_approach.x,
                  s.place_W.y - kWithdraw * s.place_approach.y, s.place_W.z + kReleaseLift},
-                s.place_approach, Step::home);
+                s.place_approach, Step::home, true, kLoose);
         break;
       case Step::home:
         if (!s.waypoint_set) {
@@ -364,6 +389,9 @@ std::size_t SimulatedParticipant::current() const {
 }
 const std::vector<ObjectTask>& SimulatedParticipant::plan() const {
   return s_->plan;
+}
+std::string_view SimulatedParticipant::body_motion() const {
+  return s_->body.motion();
 }
 core::Side SimulatedParticipant::hand() const {
   return s_->side;

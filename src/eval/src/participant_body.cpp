@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -22,6 +23,14 @@ constexpr double kHalfLength = 0.3585, kHalfWidth = 0.2485;  // safety.base foot
 // plus most of the safety layer's slow-down distance, within which it damps the base
 // (safety.base.slow_distance 0.5 m).
 constexpr double kTurnRadius = 0.75;
+// The grasp frame's comfortable heights (B) with the torso at kTorsoReference; they rise and
+// fall with the torso. The band the study's trials reach without straining the arm: 0.55 m
+// (organizing's lower board) to 0.90 m (above it the arm nears its limits at 0.45 m ahead).
+constexpr double kTorsoReference = 0.15;
+constexpr double kHandLow = 0.55, kHandHigh = 0.90;
+constexpr double kReturnTime = 0.6;
+constexpr double kFaceTheWay = 0.4;  // m: a goal this far (mostly behind) is driven to facing it //
+                                     // s: the hand comes back below the region's top
 // The camera looks this far below the headset's gaze (head.pitch_offset): a person looks at
 // the object on the display, so the headset points that much above it.
 constexpr double kPitchOffset = 0.52;
@@ -44,6 +53,36 @@ ParticipantBody::ParticipantBody(const ParticipantProfile& profile,
       controller.perception_coupling.activation_ratio * controller.head.pan_max;
   gaze_profile_.neck_yaw_comfort_rad =
       std::max(profile.neck_yaw_comfort_rad, pan_threshold + kGazeMargin + 0.01);
+}
+
+std::optional<std::array<double, 3>> ParticipantBody::open_spot(
+    const core::BaseOdometry& base, const std::array<double, 3>& goal) const {
+  // The nearest point (in 8 directions, 0.25 m apart) where the base can turn, the one nearer
+  // the goal among equally near ones. A person sees where the room is open.
+  std::optional<std::array<double, 3>> best;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (const double distance : {0.25, 0.5, 0.75}) {
+    for (int k = 0; k < 8; ++k) {
+      const double a = base.yaw + k * std::numbers::pi / 4.0;
+      const std::array<double, 3> p{base.x + distance * std::cos(a),
+                                    base.y + distance * std::sin(a), base.yaw};
+      if (!rotation_free(p[0], p[1]) || !base_fits(furniture_, p, kHalfLength, kHalfWidth, 0.10)) {
+        continue;
+      }
+      // Carrying under coupled control, backing up means pulling the loaded hand in past the
+      // region's back edge, against the robot's own arm: any other way out is better.
+      const bool awkward = carrying_ && coupled(modes_.base_forward_backward) &&
+                           std::cos(k * std::numbers::pi / 4.0) < -0.3;
+      const double cost =
+          distance + 0.1 * std::hypot(goal[0] - p[0], goal[1] - p[1]) + (awkward ? 1.0 : 0.0);
+      if (cost < best_cost) {
+        best_cost = cost;
+        best = p;
+      }
+    }
+    if (best) return best;
+  }
+  return best;
 }
 
 bool ParticipantBody::rotation_free(double x, double y) const {
@@ -84,7 +123,11 @@ std::pair<std::array<double, 3>, int> ParticipantBody::best_place_stand(const Ob
                                                                         double lateral) const {
   std::pair<std::array<double, 3>, int> best{{}, 0};
   double best_cost = std::numeric_limits<double>::infinity();
-  const std::array<double, 2> from{robot_.odometry.x, robot_.odometry.y};
+  // Measured from the line ahead of the hand (lateral of the base centre): the place point
+  // nearest it needs the least base motion sideways.
+  const double c = std::cos(robot_.odometry.yaw), s = std::sin(robot_.odometry.yaw);
+  const std::array<double, 2> from{robot_.odometry.x - lateral * s,
+                                   robot_.odometry.y + lateral * c};
   for (int edge = 0; edge < 4; ++edge) {
     const core::Vec3 p = place_point(task, edge, from);
     for (double extra = 0.0; extra <= 0.2001; extra += 0.05) {
@@ -92,7 +135,7 @@ std::pair<std::array<double, 3>, int> ParticipantBody::best_place_stand(const Ob
         const std::array<double, 3> pose =
             stand_pose(task.place_area, p, edge, reach + extra, side);
         if (!base_fits(furniture_, pose, kHalfLength, kHalfWidth, 0.10)) continue;
-        const double cost = std::hypot(pose[0] - from[0], pose[1] - from[1]) +
+        const double cost = std::hypot(pose[0] - robot_.odometry.x, pose[1] - robot_.odometry.y) +
                             0.3 * std::abs(wrap(pose[2] - robot_.odometry.yaw)) + 2.0 * extra +
                             (side == lateral ? 0.0 : 0.3);
         if (cost < best_cost) {
@@ -112,6 +155,7 @@ void ParticipantBody::start(const std::array<double, 3>& pose, double t) {
   goal_ = pose;
   blocked_pushes_ = 0;
   detour_.reset();
+  heading_.reset();
   motion_ = Motion::none;
   ready_at_ = t;
 }
@@ -123,20 +167,34 @@ void ParticipantBody::nudge_toward(const core::Vec3& goal_B, const core::RobotSt
   };
   const double ex = beyond(goal_B.x, 0.25, 0.55);
   const double ey = beyond(goal_B.y, -0.35, 0.35);
-  const double ez = beyond(goal_B.z, 0.55, 0.95);
-  if (std::abs(ez) > 0.02 && !coupled(modes_.torso)) {
-    torso_goal_ = std::clamp(robot.torso + ez, controller_.torso.min_position,
-                             controller_.torso.max_position);
-  }
-  // Step the base by what lies beyond a comfortable reach (at least a few cm toward it).
+  const double lift = robot.torso - kTorsoReference;
+  const double ez = beyond(goal_B.z, kHandLow + lift, kHandHigh + lift);
+  if (std::abs(ez) > 0.02) set_torso_goal(robot.torso + ez);
+  // Step the base by what lies beyond a comfortable reach (at least a drive's worth toward
+  // it: a smaller goal counts as reached before the base moves).
   double dx = ex, dy = ey;
-  if (std::abs(dx) < 0.03 && std::abs(dy) < 0.03) dx = goal_B.x > 0.4 ? 0.05 : -0.05;
+  if (std::abs(dx) < 0.03 && std::abs(dy) < 0.03) {
+    dx = (goal_B.x > 0.4 ? 1.0 : -1.0) * 1.25 * kDriveTolerance;
+  }
   const double c = std::cos(robot.odometry.yaw), s = std::sin(robot.odometry.yaw);
   goal_ = std::array<double, 3>{robot.odometry.x + dx * c - dy * s,
                                 robot.odometry.y + dx * s + dy * c, robot.odometry.yaw};
   detour_.reset();
+  heading_.reset();
   motion_ = Motion::none;
   ready_at_ = t;
+}
+
+void ParticipantBody::set_torso_goal(double torso) {
+  const double goal =
+      std::clamp(torso, controller_.torso.min_position, controller_.torso.max_position);
+  if (std::abs(goal - robot_.torso) > 0.6 * controller_.torso.step) torso_goal_ = goal;
+}
+
+void ParticipantBody::raise_for(double z_B) {
+  const double lift = robot_.torso - kTorsoReference;
+  if (z_B > kHandHigh + lift) set_torso_goal(robot_.torso + (z_B - kHandHigh - lift));
+  if (z_B < kHandLow + lift) set_torso_goal(robot_.torso - (kHandLow + lift - z_B));
 }
 
 void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
@@ -146,7 +204,11 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
   modes_ = modes;
   if (safety != nullptr) {
     slow_ = safety->speed.mode == core::BaseSpeedMode::slow;
-    elbow_alert_ = safety->alerts.elbow[core::index(hand.side())];
+    // The elbow shown red (the arm is held), or the wrist red with the hand's motion toward a
+    // box taken out (it does not follow the controller).
+    const std::size_t arm = core::index(hand.side());
+    elbow_alert_ = safety->alerts.elbow[arm] ||
+                   (safety->alerts.wrist[arm] && safety->arms[arm].end_effector.removed > 0.02);
   }
   if (!busy() && torso_goal_ < 0.0) return;
   const std::array<double, 3> goal =
@@ -156,7 +218,7 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
   const double c = std::cos(robot.odometry.yaw), s = std::sin(robot.odometry.yaw);
   const double wx = goal[0] - robot.odometry.x, wy = goal[1] - robot.odometry.y;
   const double e[2] = {c * wx + s * wy, -s * wx + c * wy};
-  const double e_yaw = wrap(goal[2] - robot.odometry.yaw);
+  const double e_yaw = wrap((heading_ && !detour_ ? *heading_ : goal[2]) - robot.odometry.yaw);
   const double v =
       slow_ ? controller_.base.translation_speed_slow : controller_.base.translation_speed_fast;
   const double w =
@@ -184,6 +246,27 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
         ready_at_ = t + sample_simple_reaction_s(profile_, rng_);
       }
       return;
+    case Motion::gaze_tilt: {
+      const double d = torso_goal_ - robot.torso;
+      if (std::abs(d) < 0.01 + controller_.torso.speed * reaction || d * tilt_sign_ < 0.0) {
+        motion_ = Motion::none;
+        torso_goal_ = -1.0;
+        ready_at_ = t + 0.5;
+      }
+      return;
+    }
+    case Motion::lift_push: {
+      const double d = torso_goal_ - robot.torso;
+      // Let go early enough that the torso stops near its goal: it keeps rising until the
+      // hand is back below the region's top (about the reaction and the return movement).
+      if (d < 0.01 + controller_.torso.speed * (reaction + kReturnTime)) {
+        hand.reach(rest_B_, t + sample_simple_reaction_s(profile_, rng_), robot);
+        motion_ = Motion::none;
+        torso_goal_ = -1.0;
+        ready_at_ = t + 0.5;
+      }
+      return;
+    }
     case Motion::gaze_turn:
       if (std::abs(e_yaw) < kYawTolerance * 0.5 + w * reaction || e_yaw * turn_sign_ < 0.0) {
         motion_ = Motion::none;
@@ -212,10 +295,30 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
   }
   if (t < ready_at_ || !hand.settled(t)) return;
 
-  // Baseline torso steps first (the height the hand needs), one click at a time.
+  // The torso first (the height the hand needs): baseline one touchpad click at a time.
+  // Coupled, down by looking below the eq. 2 threshold (just under level with the 30 degree
+  // pitch offset); up by holding the hand above the region's top (eq. 6), since looking
+  // past the upper threshold would take a neck extension of about 55 degrees.
   if (torso_goal_ >= 0.0) {
     const double d = torso_goal_ - robot.torso;
-    if (std::abs(d) > 0.6 * controller_.torso.step) {
+    if (coupled(modes.torso) && std::abs(d) > 0.01 + controller_.torso.speed * reaction) {
+      if (d < 0.0) {
+        tilt_sign_ = -1.0;
+        motion_ = Motion::gaze_tilt;
+        return;
+      }
+      if (!hand.active()) {
+        if (!hand.pressing(t)) hand.press_grip(t);
+        return;
+      }
+      rest_B_ = robot.arms[core::index(hand.side())].X_B_EE;
+      core::Pose push = rest_B_;
+      push.p.z = controller_.manipulation_coupling.z_max + kPushBeyond;
+      hand.reach(push, t, robot);
+      motion_ = Motion::lift_push;
+      return;
+    }
+    if (!coupled(modes.torso) && std::abs(d) > 0.6 * controller_.torso.step) {
       right_pad_ = plan_pad_press(profile_, d > 0.0 ? kPadUp : kPadDown, kRightPadAlternatives, 0.0,
                                   t, rng_);
       motion_ = Motion::pad_torso;
@@ -227,15 +330,30 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
   if (!goal_) return;
 
   const double distance = std::hypot(e[0], e[1]);
+  if (heading_ && distance <= kDriveTolerance) {
+    heading_.reset();  // there: now the standing pose's own heading
+    return;
+  }
+  // Far and mostly behind: face the way first, as a person walks forward across a room; and
+  // backing the base in coupled control pulls the hand past the region's back edge, swinging
+  // what it holds against the robot's body.
+  const bool backing_loaded =
+      carrying_ && coupled(modes.base_forward_backward) && distance > kDriveTolerance;
+  if (!detour_ && !heading_ && (distance > kFaceTheWay || backing_loaded) &&
+      e[0] < -0.5 * distance && rotation_free(robot.odometry.x, robot.odometry.y)) {
+    heading_ = std::atan2(wy, wx);
+    return;
+  }
   bool turn = !detour_ && std::abs(e_yaw) > kYawTolerance;
   if (turn && !rotation_free(robot.odometry.x, robot.odometry.y)) {
     if (distance > kDriveTolerance && rotation_free(goal[0], goal[1])) {
       turn = false;  // drive to the open goal first, turn there
-    } else {
-      // Back away from the furniture to turn in the open.
-      detour_ = std::array<double, 3>{robot.odometry.x - 0.3 * c, robot.odometry.y - 0.3 * s,
-                                      robot.odometry.yaw};
+    } else if (const auto open = open_spot(robot.odometry, goal)) {
+      // Step into the open to turn there.
+      detour_ = open;
       return;
+    } else {
+      turn = true;  // nowhere open nearby: turn here (the safety layer watches the base)
     }
   }
   if (turn) {
@@ -276,8 +394,8 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
     // Near shoulder height, where the arm reaches farthest (a push the arm cannot follow
     // would leave the IK's best effort wandering).
     const double raise = blocked_pushes_ > 0 ? 0.07 : 0.0;
-    rest_B_.p.z = std::clamp(ee.p.z, 0.75 + raise + (robot.torso - 0.15),
-                             std::min(0.97, 0.90 + raise + (robot.torso - 0.15)));
+    const double lift = robot.torso - kTorsoReference;
+    rest_B_.p.z = std::clamp(ee.p.z, 0.75 + raise + lift, 0.90 + raise + lift);
     if (blocked_pushes_ > 0) rest_B_.p.x = std::max(rest_B_.p.x, 0.40);
     core::Pose push = rest_B_;
     if (push_axis_ == 0) {
@@ -317,18 +435,26 @@ void ParticipantBody::look_at(const core::Vec3& p_W, double t, const core::Robot
         pc.tilt_center + pc.activation_ratio * (controller_.head.tilt_min - pc.tilt_center);
     const double hi =
         pc.tilt_center + pc.activation_ratio * (controller_.head.tilt_max - pc.tilt_center);
-    const double tilt = std::clamp(-goal.pitch - kPitchOffset, lo + 0.05, hi - 0.05);
+    double tilt = std::clamp(-goal.pitch - kPitchOffset, lo + 0.05, hi - 0.05);
+    if (motion_ == Motion::gaze_tilt) tilt = tilt_sign_ > 0.0 ? hi + kGazeMargin : lo - kGazeMargin;
     goal.pitch = -(tilt + kPitchOffset);
   }
-  const ParticipantProfile& neck = motion_ == Motion::gaze_turn ? gaze_profile_ : profile_;
+  const bool deliberate = motion_ == Motion::gaze_turn || motion_ == Motion::gaze_tilt;
+  const ParticipantProfile& neck = deliberate ? gaze_profile_ : profile_;
   const HeadAngles now = head_.angles(t);
   // Compared with where the neck can go (a clamped goal is not a new goal).
   const HeadAngles reachable = clamp_to_neck(neck, goal);
   const double change =
       std::hypot(reachable.yaw - head_.end.yaw, reachable.pitch - head_.end.pitch);
-  if (change > 0.03 && (t >= head_.end_time() || motion_ == Motion::gaze_turn || change > 0.3)) {
+  if (change > 0.03 && (t >= head_.end_time() || deliberate || change > 0.3)) {
     head_ = plan_head_turn(neck, now, goal, t);
   }
+}
+
+std::string_view ParticipantBody::motion() const {
+  constexpr std::array<std::string_view, 8> kNames{
+      "none", "pad_turn", "pad_drive", "pad_torso", "gaze_turn", "gaze_tilt", "lift_push", "push"};
+  return kNames[static_cast<std::size_t>(motion_)];
 }
 
 void ParticipantBody::write(double t, core::OperatorInput& input, HeadNoise& noise) {

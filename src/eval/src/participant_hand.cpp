@@ -12,11 +12,6 @@ namespace {
 constexpr double kReachTolerance = 0.008;  // m the person aims to be within
 constexpr double kFollowTime = 0.3;        // s the arm takes to catch up with a reach's end
 const core::Vec3 kRest{0.3, 0.0, 1.0};     // where the hand rests in O (the clutch point)
-// m/s: the mean speed at which the robot's arm follows the hand (the scripted operator's
-// hand_speed, which the tracking IK follows without lag). An assumption, not a published
-// figure: a teleoperator watching the robot moves no faster than it follows, so a reach whose
-// Fitts duration is shorter is slowed to this pace (the same min-jerk path, a slower clock).
-constexpr double kRobotPace = 0.15;
 }  // namespace
 
 ParticipantHand::ParticipantHand(const ParticipantProfile& profile, HumanRandom& rng)
@@ -50,7 +45,8 @@ void ParticipantHand::plan(const core::Pose& goal_C, double t) {
   reach_ = plan_pose_reach(profile_, pose_, goal_C, kReachTolerance, t, rng_);
   const double distance = (core::to_eigen(goal_C.p) - core::to_eigen(pose_.p)).norm();
   const double duration = reach_->end_time() - t;
-  reach_stretch_ = duration > 1e-6 ? std::max(1.0, distance / kRobotPace / duration) : 1.0;
+  reach_stretch_ =
+      duration > 1e-6 ? std::max(1.0, distance / ParticipantHand::kRobotPace / duration) : 1.0;
 }
 
 bool ParticipantHand::reached(double t) const {

@@ -77,9 +77,11 @@ std::array<double, 3> stand_pose(const Footprint& area, const core::Vec3& p, int
                                : edge == 1 ? p.y - area[1]
                                : edge == 2 ? area[2] - p.x
                                            : area[3] - p.y;
-  // The base's front (0.36 m ahead of its centre) just outside the safety layer's stop
-  // distance (safety.base.stop_distance 0.15 m) from the edge.
-  const double ahead = std::max(reach, edge_distance + 0.36 + 0.16);
+  // The base's front (0.36 m ahead of its centre) 0.24 m from the edge: outside the safety
+  // layer's stop distance (safety.base.stop_distance 0.15 m) by enough that the damped
+  // approach (linear from the 0.5 m slow distance) still arrives in seconds; nearer, the base
+  // creeps toward the stop for tens of seconds.
+  const double ahead = std::max(reach, edge_distance + 0.36 + 0.24);
   // p = base + ahead * forward + lateral * left, left = (-s, c).
   return {p.x - ahead * c + lateral * s, p.y - ahead * s - lateral * c, yaw};
 }

@@ -52,7 +52,7 @@ inline constexpr std::array<std::string_view, 2> kArmSignalNames{"target", "meas
 // home-pose grasp frames, about (0.174, +-0.22, 0.691) with the torso at 0.15, lie inside.
 struct ManipulationCouplingConfig {
   double x_min = 0.10;
-  double x_max = 0.60;
+  double x_max = 0.70;
   double y_min = -0.50;
   double y_max = 0.50;
   double z_min = 0.50;
@@ -69,9 +69,10 @@ struct ManipulationCouplingConfig {
              "paper; 0.10 m in base_footprint, just behind the home grasp frames (x 0.17), "
              "i.e. a hand pulled in against the body.");
     v.number("x_max", x_max, "m", -1.0, 1.5,
-             "Above it the base drives forward (eq. 5). Not in the paper; 0.60 m, about 0.64 m "
-             "ahead of the shoulders (x -0.036) of arms that reach 0.6-0.8 m: near full "
-             "extension, before the arm straightens into a singularity.");
+             "Above it the base drives forward (eq. 5). Not in the paper; 0.70 m, about 0.74 m "
+             "ahead of the shoulders (x -0.036), 78 % of the arm's 0.94 m from shoulder to "
+             "grasp frame: before it straightens into a singularity, and 0.15 m past the edge "
+             "of a table the base may come to (front 0.36 m + safety stop 0.15 m + 0.04 m).");
     v.number("y_min", y_min, "m", -1.5, 1.5,
              "Below it the base drives right (eq. 5). Not in the paper; -0.50 m, about "
              "0.31 m outboard of the right shoulder (y -0.19).");

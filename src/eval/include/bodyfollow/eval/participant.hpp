@@ -65,6 +65,8 @@ class SimulatedParticipant {
   [[nodiscard]] const std::vector<ObjectTask>& plan() const;
   // What the participant is doing now ("pre_grasp", "carry", ...), for traces and stills.
   [[nodiscard]] std::string_view activity() const;
+  // The body motion in progress (ParticipantBody::motion), for traces.
+  [[nodiscard]] std::string_view body_motion() const;
   // The hand operating the current object.
   [[nodiscard]] core::Side hand() const;
 

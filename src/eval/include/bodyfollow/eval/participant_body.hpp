@@ -8,6 +8,7 @@
 // control. Outside an intended turn a coupled-control participant keeps their gaze inside
 // the thresholds (what training teaches: looking far turns the robot).
 #include <optional>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -34,9 +35,15 @@ class ParticipantBody {
   void begin_tick(double t, const core::RobotState& robot, const core::SafetyReport* safety,
                   const core::ChannelModes& modes, ParticipantHand& hand);
 
+  // Whether the operating hand holds an object (the body avoids backing up with it).
+  void set_carrying(bool carrying) { carrying_ = carrying; }
+
   // Move the body to `pose` (x, y, yaw in W).
   void start(const std::array<double, 3>& pose, double t);
-  [[nodiscard]] bool busy() const { return goal_.has_value(); }
+  [[nodiscard]] bool busy() const { return goal_.has_value() || torso_goal_ >= 0.0; }
+  // Raise or lower the torso so that a hand at height `z_B` (B, now) is in the comfortable
+  // band (nothing when it already is).
+  void raise_for(double z_B);
   // An end-effector goal (B) out of the arm's reach: move the body by what lies beyond a
   // comfortable reach (the torso for height, the base for x/y).
   void nudge_toward(const core::Vec3& goal_B, const core::RobotState& robot, double t);
@@ -53,13 +60,19 @@ class ParticipantBody {
   void look_at(const core::Vec3& p_W, double t, const core::RobotState& robot);
   [[nodiscard]] bool head_settled(double t) const { return t >= head_.end_time(); }
 
+  // The body motion in progress ("none", "pad_turn", "push", ...), for traces.
+  [[nodiscard]] std::string_view motion() const;
+
   // Headset and both touchpads this tick.
   void write(double t, core::OperatorInput& input, HeadNoise& noise);
 
  private:
-  enum class Motion { none, pad_turn, pad_drive, pad_torso, gaze_turn, push };
+  enum class Motion { none, pad_turn, pad_drive, pad_torso, gaze_turn, gaze_tilt, lift_push, push };
+  void set_torso_goal(double torso);
   void decide(double t, const core::RobotState& robot, ParticipantHand& hand);
   [[nodiscard]] bool rotation_free(double x, double y) const;
+  [[nodiscard]] std::optional<std::array<double, 3>> open_spot(
+      const core::BaseOdometry& base, const std::array<double, 3>& goal) const;
 
   ParticipantProfile profile_;
   ParticipantProfile gaze_profile_;  // the neck range a deliberate turn uses
@@ -68,16 +81,19 @@ class ParticipantBody {
   std::vector<Footprint> furniture_;
   core::ChannelModes modes_;
   bool slow_ = true;
-  bool elbow_alert_ = false;  // the operating arm's elbow alert of the last tick
+  bool carrying_ = false;
+  bool elbow_alert_ = false;  // the operating arm's elbow or wrist alert of the last tick
   int blocked_pushes_ = 0;    // pushes ended by an elbow alert (this body move)
   core::RobotState robot_;
   std::optional<std::array<double, 3>> goal_;
   std::optional<std::array<double, 3>> detour_;  // backing away to turn in the open
-  double torso_goal_ = -1.0;                     // baseline torso presses pending (< 0: none)
+  std::optional<double> heading_;  // facing the way to a far goal (W yaw) while driving there
+  double torso_goal_ = -1.0;       // baseline torso presses pending (< 0: none)
   Motion motion_ = Motion::none;
   int push_axis_ = 0;
   double push_sign_ = 0.0;
   double turn_sign_ = 0.0;
+  double tilt_sign_ = 0.0;
   double ready_at_ = 0.0;
   PadPress left_pad_{}, right_pad_{};
   HeadTurn head_{};

@@ -17,6 +17,12 @@ namespace bodyfollow::eval {
 
 class ParticipantHand {
  public:
+  // m/s: the mean speed at which the robot's arm follows the hand (the scripted operator's
+  // hand_speed, which the tracking IK follows without lag). An assumption, not a published
+  // figure: a teleoperator watching the robot moves no faster than it follows, so a reach whose
+  // Fitts duration is shorter is slowed to this pace (the same min-jerk path, a slower clock).
+  static constexpr double kRobotPace = 0.15;
+
   ParticipantHand(const ParticipantProfile& profile, HumanRandom& rng);
 
   void set_side(core::Side side) { side_ = side; }

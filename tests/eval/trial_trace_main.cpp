@@ -1,0 +1,75 @@
+// A trial's timeline, for finding why a simulated participant fails (issue 9): runs one
+// trial like the study does and prints, every `period` simulated seconds and whenever the
+// participant's activity changes, what the participant does, where the base, torso and the
+// active hand are, where the hand is asked to go, where the object is, and what the safety
+// layer and the IK did.
+//   trial_trace <task> <interface> <seed> [period_s]   e.g. trial_trace organizing coupled 3
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "bodyfollow/eval/participant_profile.hpp"
+#include "bodyfollow/eval/study_protocol.hpp"
+#include "bodyfollow/eval/trial_runner_loop.hpp"
+
+int main(int argc, char** argv) {
+  using namespace bodyfollow;
+  if (argc < 4) {
+    std::fprintf(stderr, "usage: %s <task> <interface> <seed> [period_s]\n", argv[0]);
+    return 2;
+  }
+  eval::TrialSpec spec;
+  spec.scene = argv[1];
+  spec.interface = argv[2];
+  spec.phase = spec.interface == "choice" ? "II" : "I";
+  spec.seed = std::strtoull(argv[3], nullptr, 10);
+  spec.participant = static_cast<int>(spec.seed);
+  spec.profile = eval::sample_participant_profile(spec.seed);
+  if (spec.phase == "II") spec.time_limit_s = eval::StudyProtocolOptions{}.phase_two_time_limit_s;
+  const double period = argc > 4 ? std::atof(argv[4]) : 1.0;
+  spec.data_dir = BODYFOLLOW_SOURCE_DIR;
+  spec.log_path = std::filesystem::temp_directory_path() / "trial_trace.bflog";
+  std::filesystem::remove(spec.log_path);
+  eval::TrialLoop loop(spec);
+  std::string last_activity;
+  double next_print = 0.0;
+  std::printf(
+      "#   t activity/motion      base x     y   yaw torso | hand(B) x     y     z | target(B) x   "
+      "  y     z | object(W) x     y     z | ik  ee  elbow base_clr stop\n");
+  while (loop.step()) {
+    const session::SessionTick& tick = loop.last_tick();
+    const double t = loop.elapsed();
+    const std::string activity = std::string(loop.participant().activity()) + "/" +
+                                 std::string(loop.participant().body_motion());
+    if (t + 1e-9 < next_print && activity == last_activity) continue;
+    next_print = t + period;
+    last_activity = activity;
+    const auto side = core::index(loop.participant().hand());
+    const core::Pose& ee = tick.robot.arms[side].X_B_EE;
+    const core::Pose& target = tick.commands.arms[side].X_B_EE_target;
+    const auto& plan = loop.participant().plan();
+    const std::size_t i = std::min(loop.participant().current(), plan.size() - 1);
+    const auto object = loop.monitor().object_positions()[plan[i].index];
+    const core::SafetyReport& safety = tick.safety;
+    std::printf(
+        "%5.1f %-20s %6.2f %5.2f %5.2f %5.3f | %5.2f %5.2f %5.2f | %5.2f %5.2f %5.2f | %5.2f "
+        "%5.2f %5.2f | %d %d/%.2f %d %5.2f %d%s | C %5.2f %5.2f %5.2f%s\n",
+        t, activity.c_str(), tick.robot.odometry.x, tick.robot.odometry.y, tick.robot.odometry.yaw,
+        tick.robot.torso, ee.p.x, ee.p.y, ee.p.z, target.p.x, target.p.y, target.p.z, object[0],
+        object[1], object[2], static_cast<int>(tick.ik[side].status),
+        static_cast<int>(safety.arms[side].end_effector.contact),
+        safety.arms[side].end_effector.removed, safety.arms[side].elbow.alert ? 1 : 0,
+        std::isfinite(safety.base.nearest_clearance) ? safety.base.nearest_clearance : 9.99,
+        safety.base.stopped ? 1 : 0,
+        tick.commands.arms[side].gripper == core::GripperCommand::closed ? " closed" : "",
+        tick.input.hands[side].X_O_C.p.x, tick.input.hands[side].X_O_C.p.y,
+        tick.input.hands[side].X_O_C.p.z,
+        tick.commands.arms[side].mode == core::ArmMode::active ? " active" : "");
+  }
+  const eval::TrialResult r = loop.finish();
+  std::printf("%s %s task %.1f s\n", r.completed ? "completed" : "FAILED", r.failure.c_str(),
+              r.task_time_s);
+  return 0;
+}
