@@ -307,11 +307,23 @@ ik:
     # number, m, 0.0 .. 0.1
     prismatic_limit_margin: 0.02
 
+    # Soft margins: when a tracking step cannot reach its target outside the limit margins, it may
+    # use this fraction of them (1: up to the limits themselves, never past them); 0 keeps the
+    # margins hard.
+    # number, 0.0 .. 1.0
+    margin_yield: 1.0
+
     # While the target moves, the joints drift toward mid-range in the null space of the pose, by
     # this fraction of one step's motion at a limit (0 at mid-range): it keeps the arm away from
     # limits and from postures that cannot follow; 0 disables it.
     # number, 0.0 .. 1.0
-    posture_gain: 0.3
+    posture_gain: 0.8
+
+    # Look-ahead on the operator's motion: the target's velocity over the last step, extrapolated
+    # this many steps; when that predicted target would be out of reach at the velocity limits, the
+    # self-motion of this step heads for where it can be reached. 0 disables it.
+    # integer, 0 .. 1000
+    lookahead_steps: 30
 
     # Iteration budget of one tracking step (forward kinematics + Jacobian evaluations); from the
     # previous solution a reachable target takes 2-4.

@@ -16,6 +16,8 @@ constexpr double kPi = 3.141592653589793;
 // every joint is slowed alike (the arm keeps its joint-space path); below it, the step goes
 // as close as it can instead (greedy, so a jumped target is approached directly).
 constexpr double kSlowDownAtLeast = 0.5;
+// Iterations of each damped least squares run of the look-ahead.
+constexpr int kLookaheadIterations = 8;
 
 bool is_finite(const Pose& X) {
   return X.translation().allFinite() && X.linear().allFinite();
@@ -177,8 +179,8 @@ bool IkSolver::tracking_box(const JointVector& q_current, double dt, IkBox& box)
   for (int i = 0; i < n; ++i) {
     const double l = limits_.lower[i];
     const double u = limits_.upper[i];
-    double lo_margin = l + margin_[i];
-    double hi_margin = u - margin_[i];
+    double lo_margin = l + margin_fraction_ * margin_[i];
+    double hi_margin = u - margin_fraction_ * margin_[i];
     if (lo_margin > hi_margin) lo_margin = hi_margin = 0.5 * (l + u);
     const double step = max_speed_[i] * dt;
     const double q = q_current[i];
@@ -198,6 +200,79 @@ IkResult IkSolver::track(const Pose& X_RG, const JointVector& q_current, double 
 
 IkResult IkSolver::track(const Pose& X_RG, const JointVector& q_current, double dt,
                          const IkBudget& budget) {
+  if (!history_.continues(q_current, dt)) history_.reset();
+  Pose X_future;
+  const int lookahead = config_.teleop.lookahead_steps;
+  const bool anticipate =
+      lookahead > 0 && is_finite(X_RG) && history_.predict(X_RG, lookahead, X_future);
+  IkBudgetTracker tracker(budget);
+  margin_fraction_ = 1.0;
+  IkResult result = track_step(X_RG, q_current, dt, tracker, anticipate ? &X_future : nullptr);
+  const double yield = config_.teleop.margin_yield;
+  if (yield > 0.0 &&
+      (result.status == IkStatus::step_limited || result.status == IkStatus::unreachable)) {
+    // Soft margins: the target cannot be reached this step outside the margins; may it be
+    // inside them (never past a limit)?
+    margin_fraction_ = 1.0 - yield;
+    IkResult inside = track_step(X_RG, q_current, dt, tracker, anticipate ? &X_future : nullptr);
+    margin_fraction_ = 1.0;
+    inside.iterations = tracker.used();
+    if (inside.status == IkStatus::solved) {
+      result = inside;
+    } else {
+      result.iterations = tracker.used();
+    }
+  }
+  if (result.status == IkStatus::invalid_input) {
+    history_.reset();
+  } else {
+    history_.record(X_RG, result.q, dt);
+  }
+  return result;
+}
+
+double IkSolver::future_miss(const JointVector& q, const Pose& X_future, double horizon,
+                             int iterations, IkBudgetTracker& tracker) {
+  IkBox future_box;
+  if (!tracking_box(q, horizon, future_box)) return kInfinity;
+  JointVector q_future = q;
+  const DlsStop s =
+      dls_.run(chain_, X_future, future_box, q_future, iterations, tracker, nullptr, &speed_scale_);
+  if (!dls_.evaluated()) return kInfinity;
+  return s == DlsStop::converged ? 0.0 : dls_.weighted_error();
+}
+
+bool IkSolver::steer_toward(const Pose& X_RG, const Pose& X_future, const JointVector& start,
+                            const IkBox& step_box, int iterations, IkBudgetTracker& tracker,
+                            JointVector& q, PoseError& error) {
+  const double steps = static_cast<double>(config_.teleop.lookahead_steps);
+  const double dt = step_box_dt_;
+  // How far from the predicted target q stays in the look-ahead's time at the velocity limits.
+  const double miss = future_miss(q, X_future, steps * dt, iterations, tracker);
+  if (miss == 0.0) return false;
+  // Out of reach: head, within this step's self-motion, for the closest the predicted target
+  // can be approached from here in that time, and keep that if it misses the prediction by
+  // less.
+  IkBox future_box;
+  if (!tracking_box(start, (steps + 1.0) * dt, future_box)) return false;
+  JointVector q_future = start;
+  (void)dls_.run(chain_, X_future, future_box, q_future, iterations, tracker, nullptr,
+                 &speed_scale_);
+  if (!dls_.evaluated()) return false;
+  const JointVector toward = (q_future - start) / (steps + 1.0);
+  JointVector q_steered = start;
+  const DlsStop s =
+      dls_.run(chain_, X_RG, step_box, q_steered, iterations, tracker, &toward, &speed_scale_);
+  if (!dls_.evaluated() || s != DlsStop::converged) return false;
+  const PoseError steered_error = dls_.error();
+  if (!(future_miss(q_steered, X_future, steps * dt, iterations, tracker) < miss)) return false;
+  q = q_steered;
+  error = steered_error;
+  return true;
+}
+
+IkResult IkSolver::track_step(const Pose& X_RG, const JointVector& q_current, double dt,
+                              IkBudgetTracker& tracker, const Pose* X_future) {
   IkResult result;
   result.q = q_current;
   if (q_current.size() != chain_.dof() || !q_current.allFinite() || !is_finite(X_RG) ||
@@ -209,7 +284,6 @@ IkResult IkSolver::track(const Pose& X_RG, const JointVector& q_current, double 
   IkBox reach_box;  // the same limits and margins, without the one-step bound
   (void)tracking_box(q_current, kInfinity, reach_box);
 
-  IkBudgetTracker tracker(budget);
   JointVector start = q_current;
   step_box.project(start);  // a joint just past its limit comes back within this step
   // While the target moves, drift toward mid-range in the null space of the pose: at a
@@ -259,6 +333,14 @@ IkResult IkSolver::track(const Pose& X_RG, const JointVector& q_current, double 
         break;
     }
     settled = true;
+    if (X_future != nullptr && stop == DlsStop::converged) {
+      step_box_dt_ = dt;
+      PoseError steered_error;
+      if (steer_toward(X_RG, *X_future, start, step_box, kLookaheadIterations, tracker, q,
+                       steered_error)) {
+        finish(result, steered_error);
+      }
+    }
   } else {
     // The nearest solution lies beyond one step: first look for a solution inside the step
     // (the posture drift, or the damped path to the far solution, may have overshot one

@@ -31,7 +31,9 @@ struct IkTeleopConfig {
   double max_joint_jump = 1.0471975511965976;  // π/3
   double limit_margin = 0.1;
   double prismatic_limit_margin = 0.02;
-  double posture_gain = 0.3;
+  double margin_yield = 1.0;
+  double posture_gain = 0.8;
+  int lookahead_steps = 30;
   int max_iterations = 60;
   double timeout = 0.001;
 
@@ -49,11 +51,20 @@ struct IkTeleopConfig {
     v.number("prismatic_limit_margin", prismatic_limit_margin, "m", 0.0, 0.1,
              "Tracking keeps prismatic joints (torso lift) this far inside their limits "
              "(TIAGo's torso_eps, 0.02 m).");
+    v.number("margin_yield", margin_yield, "", 0.0, 1.0,
+             "Soft margins: when a tracking step cannot reach its target outside the limit "
+             "margins, it may use this fraction of them (1: up to the limits themselves, "
+             "never past them); 0 keeps the margins hard.");
     v.number("posture_gain", posture_gain, "", 0.0, 1.0,
              "While the target moves, the joints drift toward mid-range in the null space of "
              "the pose, by this fraction of one step's motion at a limit (0 at mid-range): it "
              "keeps the arm away from limits and from postures that cannot follow; 0 "
              "disables it.");
+    v.integer("lookahead_steps", lookahead_steps, 0, 1000,
+              "Look-ahead on the operator's motion: the target's velocity over the last step, "
+              "extrapolated this many steps; when that predicted target would be out of reach "
+              "at the velocity limits, the self-motion of this step heads for where it can be "
+              "reached. 0 disables it.");
     v.integer("max_iterations", max_iterations, 1, 10000,
               "Iteration budget of one tracking step (forward kinematics + Jacobian "
               "evaluations); from the previous solution a reachable target takes 2-4.");

@@ -23,6 +23,7 @@
 #include "bodyfollow/kinematics/ik_random.hpp"
 #include "bodyfollow/kinematics/ik_result.hpp"
 #include "bodyfollow/kinematics/ik_sqp.hpp"
+#include "bodyfollow/kinematics/ik_target_history.hpp"
 
 namespace bodyfollow::kinematics {
 
@@ -59,6 +60,18 @@ class IkSolver {
   [[nodiscard]] bool held_by_step(const JointVector& q, const IkBox& step_box,
                                   const JointVector& start) const;
   void finish(IkResult& result, const PoseError& error) const;
+  [[nodiscard]] IkResult track_step(const Pose& X_RG, const JointVector& q_current, double dt,
+                                    IkBudgetTracker& tracker, const Pose* X_future);
+  // Look-ahead: if the predicted target X_future is out of reach from q (a solution of X_RG)
+  // within the look-ahead's time, replaces q by a solution of X_RG within step_box whose
+  // self-motion heads for where X_future can be reached from start; true if it did.
+  bool steer_toward(const Pose& X_RG, const Pose& X_future, const JointVector& start,
+                    const IkBox& step_box, int iterations, IkBudgetTracker& tracker, JointVector& q,
+                    PoseError& error);
+  // The weighted error left toward X_future after a run from q inside the tracking box of
+  // `horizon` seconds (0: reached; ∞: no budget).
+  double future_miss(const JointVector& q, const Pose& X_future, double horizon, int iterations,
+                     IkBudgetTracker& tracker);
 
   Chain chain_;
   IkConfig config_;
@@ -70,6 +83,9 @@ class IkSolver {
   IkDls dls_;
   IkSqp sqp_;
   IkRandom random_;
+  IkTargetHistory history_;  // the tracking stream's recent targets (look-ahead)
+  double step_box_dt_ = 0.0;
+  double margin_fraction_ = 1.0;  // of margin_ that tracking_box keeps (soft margins: less)
 };
 
 }  // namespace bodyfollow::kinematics
