@@ -217,7 +217,10 @@ IkResult IkSolver::track(const Pose& X_RG, const JointVector& q_current, double 
     IkResult inside = track_step(X_RG, q_current, dt, tracker, anticipate ? &X_future : nullptr);
     margin_fraction_ = 1.0;
     inside.iterations = tracker.used();
-    if (inside.status == IkStatus::solved) {
+    // Inside the margins: adopted if it reaches the target, or if it moves toward a solution
+    // where outside them the error had a local minimum (stuck at a margin).
+    if (inside.status == IkStatus::solved ||
+        (result.status == IkStatus::unreachable && inside.status == IkStatus::step_limited)) {
       result = inside;
     } else {
       result.iterations = tracker.used();
