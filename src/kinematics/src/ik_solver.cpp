@@ -218,9 +218,11 @@ IkResult IkSolver::track(const Pose& X_RG, const JointVector& q_current, double 
     margin_fraction_ = 1.0;
     inside.iterations = tracker.used();
     // Inside the margins: adopted if it reaches the target, or if it moves toward a solution
-    // where outside them the error had a local minimum (stuck at a margin).
+    // (within the limits) where outside them the error had a local minimum, stuck at a
+    // margin. A target out of reach altogether keeps the margins.
     if (inside.status == IkStatus::solved ||
-        (result.status == IkStatus::unreachable && inside.status == IkStatus::step_limited)) {
+        (result.status == IkStatus::unreachable && inside.status == IkStatus::step_limited &&
+         nearest_converged_)) {
       result = inside;
     } else {
       result.iterations = tracker.used();
@@ -307,6 +309,7 @@ IkResult IkSolver::track_step(const Pose& X_RG, const JointVector& q_current, do
       dls_.run(chain_, X_RG, reach_box, q, std::max(1, iterations - iterations / 3), tracker,
                config_.teleop.posture_gain > 0.0 ? &posture : nullptr, &speed_scale_);
   result.attempts = 1;
+  nearest_converged_ = stop == DlsStop::converged;
   if (!dls_.evaluated()) {
     result.q = start;
     result.iterations = tracker.used();

@@ -85,7 +85,9 @@ class IkSolver {
   IkRandom random_;
   IkTargetHistory history_;  // the tracking stream's recent targets (look-ahead)
   double step_box_dt_ = 0.0;
-  double margin_fraction_ = 1.0;  // of margin_ that tracking_box keeps (soft margins: less)
+  double margin_fraction_ = 1.0;
+  bool nearest_converged_ = false;  // the last track_step found a solution (maybe far)  // of
+                                    // margin_ that tracking_box keeps (soft margins: less)
 };
 
 }  // namespace bodyfollow::kinematics
