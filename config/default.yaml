@@ -311,7 +311,7 @@ ik:
     # use this fraction of them (1: up to the limits themselves, never past them); 0 keeps the
     # margins hard.
     # number, 0.0 .. 1.0
-    margin_yield: 1.0
+    margin_yield: 0.7
 
     # While the target moves, the joints drift toward mid-range in the null space of the pose, by
     # this fraction of one step's motion at a limit (0 at mid-range): it keeps the arm away from

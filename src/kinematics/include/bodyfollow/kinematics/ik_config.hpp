@@ -31,7 +31,7 @@ struct IkTeleopConfig {
   double max_joint_jump = 1.0471975511965976;  // π/3
   double limit_margin = 0.1;
   double prismatic_limit_margin = 0.02;
-  double margin_yield = 1.0;
+  double margin_yield = 0.7;
   double posture_gain = 0.8;
   int lookahead_steps = 30;
   int max_iterations = 60;
