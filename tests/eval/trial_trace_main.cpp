@@ -3,7 +3,8 @@
 // participant's activity changes, what the participant does, where the base, torso and the
 // active hand are, where the hand is asked to go, where the object is, and what the safety
 // layer and the IK did.
-//   trial_trace <task> <interface> <seed> [period_s]   e.g. trial_trace organizing coupled 3
+//   trial_trace <task> <interface> <seed> [period_s [participant_seed]]
+//   e.g. trial_trace organizing coupled 3
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -17,7 +18,8 @@
 int main(int argc, char** argv) {
   using namespace bodyfollow;
   if (argc < 4) {
-    std::fprintf(stderr, "usage: %s <task> <interface> <seed> [period_s]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s <task> <interface> <seed> [period_s [participant_seed]]\n",
+                 argv[0]);
     return 2;
   }
   eval::TrialSpec spec;
@@ -26,7 +28,9 @@ int main(int argc, char** argv) {
   spec.phase = spec.interface == "choice" ? "II" : "I";
   spec.seed = std::strtoull(argv[3], nullptr, 10);
   spec.participant = static_cast<int>(spec.seed);
-  spec.profile = eval::sample_participant_profile(spec.seed);
+  // A study trial: its trial seed and its participant's seed (trials.csv, participants.csv).
+  const std::uint64_t profile_seed = argc > 5 ? std::strtoull(argv[5], nullptr, 10) : spec.seed;
+  spec.profile = eval::sample_participant_profile(profile_seed);
   if (spec.phase == "II") spec.time_limit_s = eval::StudyProtocolOptions{}.phase_two_time_limit_s;
   const double period = argc > 4 ? std::atof(argv[4]) : 1.0;
   spec.data_dir = BODYFOLLOW_SOURCE_DIR;
