@@ -15,16 +15,9 @@ namespace {
 
 constexpr double kDt = 0.01;  // 100 Hz
 
+using testing::comfortable;
 using testing::fk;
 using testing::iterations;
-
-// The arm's home-like configuration, away from limits (arm_{side}_1..7).
-JointVector comfortable(const Chain& chain) {
-  JointVector q = chain.mid_range();
-  q[1] = 0.3;  // shoulder down a little
-  q[3] = 1.2;  // elbow bent
-  return q;
-}
 
 // Every joint moved at most its velocity limit × dt (plus rounding) and stayed in limits.
 void expect_safe_step(const Chain& chain, const IkConfig& config, const JointVector& from,

@@ -1,6 +1,6 @@
 #pragma once
 // Shared by the IK tests: iteration-only budgets (no clock, so every result is reproducible)
-// and FK as a value.
+// FK as a value, and a comfortable arm configuration.
 #include <limits>
 
 #include "bodyfollow/kinematics/chain.hpp"
@@ -16,6 +16,14 @@ inline kinematics::Pose fk(const kinematics::Chain& chain, const kinematics::Joi
   kinematics::Pose X;
   chain.forward(q, X);
   return X;
+}
+
+// The arm's home-like configuration, away from limits (arm_{side}_1..7).
+inline kinematics::JointVector comfortable(const kinematics::Chain& chain) {
+  kinematics::JointVector q = chain.mid_range();
+  q[1] = 0.3;  // shoulder down a little
+  q[3] = 1.2;  // elbow bent
+  return q;
 }
 
 }  // namespace bodyfollow::testing

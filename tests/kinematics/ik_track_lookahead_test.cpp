@@ -14,15 +14,9 @@ namespace {
 
 constexpr double kDt = 0.01;  // 100 Hz
 
+using testing::comfortable;
 using testing::fk;
 using testing::iterations;
-
-JointVector comfortable(const Chain& chain) {
-  JointVector q = chain.mid_range();
-  q[1] = 0.3;
-  q[3] = 1.2;
-  return q;
-}
 
 // No joint faster than its velocity limit, none past a limit.
 void expect_within_limits_and_speed(const Chain& chain, const JointVector& from,
