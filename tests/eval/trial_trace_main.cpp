@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
   double next_print = 0.0;
   std::printf(
       "#   t activity/motion      base x     y   yaw torso | hand(B) x     y     z | target(B) x   "
-      "  y     z | object(W) x     y     z | ik  ee  elbow base_clr stop\n");
+      "  y     z | object(W) x     y     z | ik rot_err ee  elbow base_clr stop\n");
   while (loop.step()) {
     const session::SessionTick& tick = loop.last_tick();
     const double t = loop.elapsed();
@@ -59,11 +59,11 @@ int main(int argc, char** argv) {
     const core::SafetyReport& safety = tick.safety;
     std::printf(
         "%5.1f %-20s %6.2f %5.2f %5.2f %5.3f | %5.2f %5.2f %5.2f | %5.2f %5.2f %5.2f | %5.2f "
-        "%5.2f %5.2f | %d %d/%.2f %d %5.2f %d%s | C %5.2f %5.2f %5.2f%s\n",
+        "%5.2f %5.2f | %d %.3f %d/%.2f %d %5.2f %d%s | C %5.2f %5.2f %5.2f%s\n",
         t, activity.c_str(), tick.robot.odometry.x, tick.robot.odometry.y, tick.robot.odometry.yaw,
         tick.robot.torso, ee.p.x, ee.p.y, ee.p.z, target.p.x, target.p.y, target.p.z, object[0],
         object[1], object[2], static_cast<int>(tick.ik[side].status),
-        static_cast<int>(safety.arms[side].end_effector.contact),
+        tick.ik[side].orientation_error, static_cast<int>(safety.arms[side].end_effector.contact),
         safety.arms[side].end_effector.removed, safety.arms[side].elbow.alert ? 1 : 0,
         std::isfinite(safety.base.nearest_clearance) ? safety.base.nearest_clearance : 9.99,
         safety.base.stopped ? 1 : 0,
