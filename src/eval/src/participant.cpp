@@ -317,8 +317,8 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
         // High enough to pass over the target's edge, inside the workspace region (so the
         // body does not move by it), and never lower than it was lifted (the object would
         // meet its support's edge); no higher than the arm comfortably reaches.
-        const double z =
-            std::min(0.92 + (robot.torso - 0.15), std::max(lifted, s.place_W.z + 0.06));
+        const double z = std::min(ParticipantBody::hand_high(robot.torso) + 0.02,
+                                  std::max(lifted, s.place_W.z + 0.06));
         // 0.5 m ahead: nearer the body at shoulder height the arm folds against its limits.
         const Eigen::Vector3d held(0.50, s.side == core::Side::left ? 0.2 : -0.2, z);
         const Eigen::Vector3d W = Eigen::Vector3d(base.x, base.y, 0.0) +

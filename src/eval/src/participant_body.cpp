@@ -28,9 +28,8 @@ constexpr double kTurnRadius = 0.75;
 // (organizing's lower board) to 0.90 m (above it the arm nears its limits at 0.45 m ahead).
 constexpr double kTorsoReference = 0.15;
 constexpr double kHandLow = 0.55, kHandHigh = 0.90;
-constexpr double kReturnTime = 0.6;
-constexpr double kFaceTheWay = 0.4;  // m: a goal this far (mostly behind) is driven to facing it //
-                                     // s: the hand comes back below the region's top
+constexpr double kReturnTime = 0.6;  // s: the hand comes back below the region's top
+constexpr double kFaceTheWay = 0.4;  // m: a goal this far (mostly behind) is driven to facing it
 // The camera looks this far below the headset's gaze (head.pitch_offset): a person looks at
 // the object on the display, so the headset points that much above it.
 constexpr double kPitchOffset = 0.52;
@@ -167,8 +166,7 @@ void ParticipantBody::nudge_toward(const core::Vec3& goal_B, const core::RobotSt
   };
   const double ex = beyond(goal_B.x, 0.25, 0.55);
   const double ey = beyond(goal_B.y, -0.35, 0.35);
-  const double lift = robot.torso - kTorsoReference;
-  const double ez = beyond(goal_B.z, kHandLow + lift, kHandHigh + lift);
+  const double ez = beyond(goal_B.z, hand_low(robot.torso), hand_high(robot.torso));
   if (std::abs(ez) > 0.02) set_torso_goal(robot.torso + ez);
   // Step the base by what lies beyond a comfortable reach (at least a drive's worth toward
   // it: a smaller goal counts as reached before the base moves).
@@ -191,10 +189,22 @@ void ParticipantBody::set_torso_goal(double torso) {
   if (std::abs(goal - robot_.torso) > 0.6 * controller_.torso.step) torso_goal_ = goal;
 }
 
+void ParticipantBody::end_torso_motion(double t) {
+  motion_ = Motion::none;
+  torso_goal_ = -1.0;
+  ready_at_ = t + 0.5;
+}
+
+double ParticipantBody::hand_low(double torso) {
+  return kHandLow + (torso - kTorsoReference);
+}
+double ParticipantBody::hand_high(double torso) {
+  return kHandHigh + (torso - kTorsoReference);
+}
+
 void ParticipantBody::raise_for(double z_B) {
-  const double lift = robot_.torso - kTorsoReference;
-  if (z_B > kHandHigh + lift) set_torso_goal(robot_.torso + (z_B - kHandHigh - lift));
-  if (z_B < kHandLow + lift) set_torso_goal(robot_.torso - (kHandLow + lift - z_B));
+  if (z_B > hand_high(robot_.torso)) set_torso_goal(robot_.torso + (z_B - hand_high(robot_.torso)));
+  if (z_B < hand_low(robot_.torso)) set_torso_goal(robot_.torso - (hand_low(robot_.torso) - z_B));
 }
 
 void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
@@ -249,9 +259,7 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
     case Motion::gaze_tilt: {
       const double d = torso_goal_ - robot.torso;
       if (std::abs(d) < 0.01 + controller_.torso.speed * reaction || d * tilt_sign_ < 0.0) {
-        motion_ = Motion::none;
-        torso_goal_ = -1.0;
-        ready_at_ = t + 0.5;
+        end_torso_motion(t);
       }
       return;
     }
@@ -261,9 +269,7 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
       // hand is back below the region's top (about the reaction and the return movement).
       if (d < 0.01 + controller_.torso.speed * (reaction + kReturnTime)) {
         hand.reach(rest_B_, t + sample_simple_reaction_s(profile_, rng_), robot);
-        motion_ = Motion::none;
-        torso_goal_ = -1.0;
-        ready_at_ = t + 0.5;
+        end_torso_motion(t);
       }
       return;
     }
@@ -394,8 +400,8 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
     // Near shoulder height, where the arm reaches farthest (a push the arm cannot follow
     // would leave the IK's best effort wandering).
     const double raise = blocked_pushes_ > 0 ? 0.07 : 0.0;
-    const double lift = robot.torso - kTorsoReference;
-    rest_B_.p.z = std::clamp(ee.p.z, 0.75 + raise + lift, 0.90 + raise + lift);
+    const double top = hand_high(robot.torso) + raise;
+    rest_B_.p.z = std::clamp(ee.p.z, top - 0.15, top);
     if (blocked_pushes_ > 0) rest_B_.p.x = std::max(rest_B_.p.x, 0.40);
     core::Pose push = rest_B_;
     if (push_axis_ == 0) {

@@ -248,10 +248,9 @@ double IkSolver::future_miss(const JointVector& q, const Pose& X_future, double 
 }
 
 bool IkSolver::steer_toward(const Pose& X_RG, const Pose& X_future, const JointVector& start,
-                            const IkBox& step_box, int iterations, IkBudgetTracker& tracker,
-                            JointVector& q, PoseError& error) {
+                            const IkBox& step_box, double dt, int iterations,
+                            IkBudgetTracker& tracker, JointVector& q, PoseError& error) {
   const double steps = static_cast<double>(config_.teleop.lookahead_steps);
-  const double dt = step_box_dt_;
   // How far from the predicted target q stays in the look-ahead's time at the velocity limits.
   const double miss = future_miss(q, X_future, steps * dt, iterations, tracker);
   if (miss == 0.0) return false;
@@ -340,9 +339,8 @@ IkResult IkSolver::track_step(const Pose& X_RG, const JointVector& q_current, do
     }
     settled = true;
     if (X_future != nullptr && stop == DlsStop::converged) {
-      step_box_dt_ = dt;
       PoseError steered_error;
-      if (steer_toward(X_RG, *X_future, start, step_box, kLookaheadIterations, tracker, q,
+      if (steer_toward(X_RG, *X_future, start, step_box, dt, kLookaheadIterations, tracker, q,
                        steered_error)) {
         finish(result, steered_error);
       }

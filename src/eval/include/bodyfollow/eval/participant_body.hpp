@@ -44,6 +44,9 @@ class ParticipantBody {
   // Raise or lower the torso so that a hand at height `z_B` (B, now) is in the comfortable
   // band (nothing when it already is).
   void raise_for(double z_B);
+  // The comfortable band of grasp-frame heights (B) with the torso at `torso`.
+  [[nodiscard]] static double hand_low(double torso);
+  [[nodiscard]] static double hand_high(double torso);
   // An end-effector goal (B) out of the arm's reach: move the body by what lies beyond a
   // comfortable reach (the torso for height, the base for x/y).
   void nudge_toward(const core::Vec3& goal_B, const core::RobotState& robot, double t);
@@ -69,6 +72,7 @@ class ParticipantBody {
  private:
   enum class Motion { none, pad_turn, pad_drive, pad_torso, gaze_turn, gaze_tilt, lift_push, push };
   void set_torso_goal(double torso);
+  void end_torso_motion(double t);
   void decide(double t, const core::RobotState& robot, ParticipantHand& hand);
   [[nodiscard]] bool rotation_free(double x, double y) const;
   [[nodiscard]] std::optional<std::array<double, 3>> open_spot(

@@ -66,8 +66,8 @@ class IkSolver {
   // within the look-ahead's time, replaces q by a solution of X_RG within step_box whose
   // self-motion heads for where X_future can be reached from start; true if it did.
   bool steer_toward(const Pose& X_RG, const Pose& X_future, const JointVector& start,
-                    const IkBox& step_box, int iterations, IkBudgetTracker& tracker, JointVector& q,
-                    PoseError& error);
+                    const IkBox& step_box, double dt, int iterations, IkBudgetTracker& tracker,
+                    JointVector& q, PoseError& error);
   // The weighted error left toward X_future after a run from q inside the tracking box of
   // `horizon` seconds (0: reached; ∞: no budget).
   double future_miss(const JointVector& q, const Pose& X_future, double horizon, int iterations,
@@ -83,11 +83,9 @@ class IkSolver {
   IkDls dls_;
   IkSqp sqp_;
   IkRandom random_;
-  IkTargetHistory history_;  // the tracking stream's recent targets (look-ahead)
-  double step_box_dt_ = 0.0;
-  double margin_fraction_ = 1.0;
-  bool nearest_converged_ = false;  // the last track_step found a solution (maybe far)  // of
-                                    // margin_ that tracking_box keeps (soft margins: less)
+  IkTargetHistory history_;         // the tracking stream's recent targets (look-ahead)
+  double margin_fraction_ = 1.0;    // of margin_ that tracking_box keeps (soft margins: less)
+  bool nearest_converged_ = false;  // the last track_step found a solution (maybe far)
 };
 
 }  // namespace bodyfollow::kinematics

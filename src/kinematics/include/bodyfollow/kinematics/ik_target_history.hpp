@@ -2,7 +2,7 @@
 // The recent targets of one tracking stream, and a short prediction of where the target goes
 // next (IkSolver::track's look-ahead on the operator's motion).
 //
-// A teleoperation stream is smooth: the last two targets give the target's velocity, and
+// A teleoperation stream is smooth: the last target and this one give the target's velocity, and
 // extrapolating it a few steps says where the arm will be asked to go. Only targets already
 // given are used. The history belongs to one stream: a call whose current joints are not the
 // joints the last step returned (or whose dt differs) starts a new one, so an unrelated call
@@ -15,23 +15,22 @@ class IkTargetHistory {
  public:
   // Does a step from q_current with this dt continue the stream of the last recorded step?
   [[nodiscard]] bool continues(const JointVector& q_current, double dt) const {
-    return count_ > 0 && dt == dt_ && q_current.size() == q_returned_.size() &&
+    return recorded_ && dt == dt_ && q_current.size() == q_returned_.size() &&
            q_current == q_returned_;
   }
-  void reset() { count_ = 0; }
+  void reset() { recorded_ = false; }
   // After a step toward X_RG that returned q.
   void record(const Pose& X_RG, const JointVector& q, double dt) {
-    previous_ = last_;
     last_ = X_RG;
     q_returned_ = q;
     dt_ = dt;
-    if (count_ < 2) ++count_;
+    recorded_ = true;
   }
   // With the stream continued by a step toward X_RG: where the target is `steps` steps later
   // if it keeps the velocity of the last step (last recorded target -> X_RG). False without
   // a recorded target, or when the target did not move (nothing to anticipate).
   [[nodiscard]] bool predict(const Pose& X_RG, double steps, Pose& X_predicted) const {
-    if (count_ < 1) return false;
+    if (!recorded_) return false;
     const Eigen::Vector3d dp = X_RG.translation() - last_.translation();
     const Eigen::AngleAxisd turn(X_RG.linear() * last_.linear().transpose());
     if (dp.squaredNorm() == 0.0 && turn.angle() == 0.0) return false;
@@ -44,10 +43,9 @@ class IkTargetHistory {
 
  private:
   Pose last_ = Pose::Identity();
-  Pose previous_ = Pose::Identity();
   JointVector q_returned_;
   double dt_ = 0.0;
-  int count_ = 0;
+  bool recorded_ = false;
 };
 
 }  // namespace bodyfollow::kinematics
