@@ -423,10 +423,18 @@ safety:
     # number, m, 0.0 .. 0.5
     side_clearance: 0.05
 
-    # An end effector above a top and closer than this may not move down (chosen: 3 cm, low enough
-    # to wipe or place, above the fingertips).
+    # An end effector above a top and closer than this may move down only to touch_clearance
+    # (chosen: 3 cm, more than a hand moves in one tick, so a hand coming down is caught before it
+    # passes touch_clearance).
     # number, m, 0.0 .. 0.5
     top_clearance: 0.03
+
+    # The closest a guarded fingertip comes to a top from above; no motion down below it (chosen: 2
+    # mm, the pinch grasp of the study's cloth, whose 6 mm particles the pads reach only with their
+    # tips 2 mm above the table; set it to top_clearance for a hand that stops wherever it enters
+    # the zone).
+    # number, m, 0.0 .. 0.5
+    touch_clearance: 0.002
 
     # The base may not translate toward furniture while an end effector below its top is
     # horizontally closer than this to it (chosen: 10 cm, one second of fast base motion).

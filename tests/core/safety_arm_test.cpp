@@ -101,16 +101,22 @@ TEST(SafetyElbow, HomingIsNotHeldByTheElbowAlert) {
   EXPECT_EQ(k.commands.arms[0].mode, ArmMode::homing);
 }
 
-TEST(SafetyEndEffector, AboveATableMovingDownIsStoppedSidewaysIsFree) {
+// Inside top_clearance the hand still comes down, to touch_clearance above the top (a pinch
+// from above), and no further.
+TEST(SafetyEndEffector, AboveATableMovingDownStopsAtTheTouchClearanceSidewaysIsFree) {
   EndEffectorCase c;
   c.rig.furniture = {table()};
+  const double touch = SafetyConfig{}.end_effectors.touch_clearance;
   const Vec3 ee{0.8, 0.0, 0.75 + 0.02};  // 2 cm above the top
   const Commands out = c.run(ee, {0.85, 0.03, 0.70});
-  EXPECT_EQ(out.arms[1].X_B_EE_target.p.z, ee.z);
+  EXPECT_NEAR(out.arms[1].X_B_EE_target.p.z, 0.75 + touch, 1e-12);
   EXPECT_NEAR(out.arms[1].X_B_EE_target.p.x, 0.85, 1e-12);
   EXPECT_NEAR(out.arms[1].X_B_EE_target.p.y, 0.03, 1e-12);
   EXPECT_EQ(c.report.arms[1].end_effector.contact, EndEffectorContact::above_top);
-  EXPECT_NEAR(c.report.arms[1].end_effector.removed, 0.07, 1e-12);
+  EXPECT_NEAR(c.report.arms[1].end_effector.removed, 0.07 - (0.02 - touch), 1e-12);
+  // At the touch clearance: no motion down at all.
+  const Vec3 touching{0.8, 0.0, 0.75 + touch};
+  EXPECT_EQ(c.run(touching, {0.8, 0.0, 0.70}).arms[1].X_B_EE_target.p.z, touching.z);
   EXPECT_TRUE(c.report.alerts.wrist[1]);
   // Upward stays free and untouched bit for bit.
   const Vec3 up{0.82, 0.0, 0.9};
@@ -118,15 +124,16 @@ TEST(SafetyEndEffector, AboveATableMovingDownIsStoppedSidewaysIsFree) {
 }
 
 // A hand pointing down: its fingertips (hand points) are near the top while the grasp frame
-// is still 10 cm above it. The motion down is stopped all the same.
+// is still 10 cm above it. The motion down stops when they reach the touch clearance.
 TEST(SafetyEndEffector, TheHandsOuterPointsAreGuardedToo) {
   EndEffectorCase c;
   c.rig.furniture = {table()};
   const Vec3 ee{0.8, 0.0, 0.75 + 0.12};
   c.rig.world.arms[1].p_B_hand[0] = {0.8, 0.0, 0.75 + 0.02};
   c.rig.world.arms[1].hand_point_count = 1;
+  const double touch = SafetyConfig{}.end_effectors.touch_clearance;
   const Commands out = c.run(ee, {0.85, 0.03, 0.80});
-  EXPECT_EQ(out.arms[1].X_B_EE_target.p.z, ee.z);
+  EXPECT_NEAR(out.arms[1].X_B_EE_target.p.z, ee.z - (0.02 - touch), 1e-12);
   EXPECT_NEAR(out.arms[1].X_B_EE_target.p.x, 0.85, 1e-12);
   EXPECT_NEAR(out.arms[1].X_B_EE_target.p.y, 0.03, 1e-12);
   EXPECT_NEAR(c.report.arms[1].end_effector.clearance, 0.02, 1e-12);
@@ -146,7 +153,8 @@ TEST(SafetyEndEffector, TheHandsOuterPointsAreGuardedToo) {
 TEST(SafetyEndEffector, AStoppedHandDoesNotCreepWithItsSaggingServo) {
   EndEffectorCase c;
   c.rig.furniture = {table()};
-  const Vec3 ee{0.8, 0.0, 0.75 + 0.02};
+  const double touch = SafetyConfig{}.end_effectors.touch_clearance;
+  const Vec3 ee{0.8, 0.0, 0.75 + touch};
   const Commands first = c.run(ee, {0.8, 0.0, 0.70});
   EXPECT_EQ(first.arms[1].X_B_EE_target.p.z, ee.z);
   const Vec3 sagged{0.8, 0.0, ee.z - 0.001};

@@ -38,3 +38,7 @@ target_link_libraries(trial_runner_test PRIVATE bodyfollow::eval GTest::gtest GT
 target_compile_definitions(trial_runner_test PRIVATE BODYFOLLOW_SOURCE_DIR="${BODYFOLLOW_SOURCE_DIR}")
 bodyfollow_apply_flags(trial_runner_test)
 gtest_discover_tests(trial_runner_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS trial TIMEOUT 600)
+add_executable(pinch_reach pinch_reach_main.cpp)
+target_link_libraries(pinch_reach PRIVATE bodyfollow::eval)
+target_compile_definitions(pinch_reach PRIVATE BODYFOLLOW_SOURCE_DIR="${BODYFOLLOW_SOURCE_DIR}")
+bodyfollow_apply_flags(pinch_reach)

@@ -321,9 +321,12 @@ class SafetyFuzzer {
         const Vec3 v{q.x - p.x, q.y - p.y, q.z - p.z};
         const double dist = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
         if (!(dist > 0.0)) continue;  // inside: direction checked by the unit tests
-        const double clearance = p.z >= box.top ? e.top_clearance : e.side_clearance;
+        const bool above = p.z >= box.top;
+        const double clearance = above ? e.top_clearance : e.side_clearance;
         if (dist >= clearance) continue;
-        if ((d.x * v.x + d.y * v.y + d.z * v.z) / dist > 1e-7) ++stats.end_effector;
+        // Above a top the hand may still come down to touch_clearance.
+        const double allowed = above ? std::max(0.0, dist - e.touch_clearance) : 0.0;
+        if ((d.x * v.x + d.y * v.y + d.z * v.z) / dist > allowed + 1e-7) ++stats.end_effector;
       }
     }
   }

@@ -138,9 +138,10 @@ PushResult push_hand_into_table(bool guard) {
 
 // Issue 7: "pushing a hand down into a table leaves no penetration beyond 1 cm". MuJoCo's
 // stiff contacts keep even the unguarded hand within a few millimetres of the top (the table
-// holds the arm up, the servos press), so the control case is told apart by contact: the
-// guarded hand stops above the top (top_clearance 0.03 m from its lowest fingertip corner)
-// and never touches it.
+// holds the arm up, the servos press), so the control case is told apart by how much it
+// presses: the guarded hand comes down to touch_clearance (2 mm) from its lowest fingertip
+// corner and stops there, touching at most for a few ticks as the servo sags; the unguarded
+// one lies on the table for thousands.
 TEST(SafetyArmScenario, AHandPushedDownIntoATableStopsAboveIt) {
   const PushResult guarded = push_hand_into_table(true);
   std::printf(
@@ -148,17 +149,18 @@ TEST(SafetyArmScenario, AHandPushedDownIntoATableStopsAboveIt) {
       "%.4f m (top 0.55), grasp frame at %.4f m, filtered %d ticks, sideways %.4f m\n",
       guarded.contacts, guarded.deepest, guarded.lowest_hand, guarded.grasp_z_end,
       guarded.filtered_ticks, guarded.sideways);
-  EXPECT_LE(guarded.deepest, 0.01);
-  EXPECT_EQ(guarded.contacts, 0);
-  EXPECT_GT(guarded.lowest_hand, 0.55);
-  EXPECT_GT(guarded.filtered_ticks, 100);  // the layer did the stopping
-  EXPECT_GT(guarded.sideways, 0.05);       // motion along the top stays free
-
   const PushResult control = push_hand_into_table(false);
   std::printf(
       "[scenario] hand push unguarded: contacts %d, deepest %.4f m (%s), grasp frame at "
       "%.4f m\n",
       control.contacts, control.deepest, control.deepest_body.c_str(), control.grasp_z_end);
+
+  EXPECT_LE(guarded.deepest, 0.01);
+  const double touch = core::SafetyConfig{}.end_effectors.touch_clearance;
+  EXPECT_GT(guarded.lowest_hand, 0.55 + touch - 0.003);  // at the touch clearance, less sag
+  EXPECT_LT(10 * guarded.contacts, control.contacts);    // touching at most, not pressing
+  EXPECT_GT(guarded.filtered_ticks, 100);                // the layer did the stopping
+  EXPECT_GT(guarded.sideways, 0.05);                     // motion along the top stays free
   EXPECT_GT(control.contacts, 0) << "the control push should reach the table";
 }
 

@@ -18,6 +18,14 @@ double clearance_for(const EndEffectorSafetyConfig& config, EndEffectorContact k
   return kind == EndEffectorContact::above_top ? config.top_clearance : config.side_clearance;
 }
 
+// How far a guarded point within the clearance may still move toward the box: above a top,
+// down to touch_clearance (a pinch from above needs the fingertips millimetres from the
+// table); beside a box or under a board, not at all.
+double allowance_for(const EndEffectorSafetyConfig& config, const BoxContact& c) {
+  if (c.kind != EndEffectorContact::above_top) return 0.0;
+  return std::max(0.0, c.distance - config.touch_clearance);
+}
+
 // The hand's guarded points in W: the end-effector frame and the hand's outer points.
 struct HandPoints {
   std::array<Vec3, 1 + kMaxHandPoints> p_W;
@@ -131,9 +139,9 @@ Pose filter_end_effector(const EndEffectorSafetyConfig& config, const SafetyWorl
       for (std::size_t i = 0; i < world.furniture.size(); ++i) {
         BoxContact c;
         if (!near(world.furniture[i], hand.p_W[k], c)) continue;
-        const double toward = dot(d, c.toward);
-        if (toward > 0.0) {
-          d = {d.x - toward * c.toward.x, d.y - toward * c.toward.y, d.z - toward * c.toward.z};
+        const double excess = dot(d, c.toward) - allowance_for(config, c);
+        if (excess > 0.0) {
+          d = {d.x - excess * c.toward.x, d.y - excess * c.toward.y, d.z - excess * c.toward.z};
           changed = true;
           why.alert = true;
           if (why.box < 0 || c.distance < why.clearance) {
@@ -158,7 +166,10 @@ Pose filter_end_effector(const EndEffectorSafetyConfig& config, const SafetyWorl
     for (std::size_t k = 0; k < hand.count; ++k) {
       for (std::size_t i = 0; i < world.furniture.size(); ++i) {
         BoxContact c;
-        if (near(world.furniture[i], hand.p_W[k], c) && dot(v, c.toward) > 0.0) return false;
+        if (near(world.furniture[i], hand.p_W[k], c) &&
+            dot(v, c.toward) > allowance_for(config, c)) {
+          return false;
+        }
       }
     }
     return true;
@@ -168,7 +179,11 @@ Pose filter_end_effector(const EndEffectorSafetyConfig& config, const SafetyWorl
       for (std::size_t i = 0; i < world.furniture.size(); ++i) {
         BoxContact c;
         if (!near(world.furniture[i], hand.p_W[k], c)) continue;
-        const double excess = dot(d, c.toward) - std::min(0.0, dot(d_last, c.toward));
+        // Above the touch clearance the hand may still come down to it; at or below it
+        // (a sagging servo), no lower than the last target.
+        const double allowance = allowance_for(config, c);
+        const double cap = allowance > 0.0 ? allowance : std::min(0.0, dot(d_last, c.toward));
+        const double excess = dot(d, c.toward) - cap;
         if (!(excess > 0.0)) continue;
         const Vec3 held{d.x - excess * c.toward.x, d.y - excess * c.toward.y,
                         d.z - excess * c.toward.z};

@@ -23,8 +23,9 @@ void end_effector_blocks(const EndEffectorSafetyConfig& config, const SafetyWorl
 
 // The active arm's target, with its displacement from the measured end effector stripped of
 // every component toward a box that the end effector or a hand point (ArmWorld::p_B_hand) is
-// closer to than the clearance (top_clearance above a top, side_clearance otherwise); other
-// directions stay free. With `last_target_B` (the arm's target of the previous tick, when it
+// closer to than the clearance (top_clearance above a top, side_clearance otherwise), except,
+// above a top, what still keeps that point touch_clearance above it; other directions stay
+// free. With `last_target_B` (the arm's target of the previous tick, when it
 // was active then) the target also goes no further toward such a box than that one did.
 // Unchanged, bit for bit, when no component is removed.
 [[nodiscard]] Pose filter_end_effector(const EndEffectorSafetyConfig& config,

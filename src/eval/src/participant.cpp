@@ -64,8 +64,22 @@ constexpr double kArrive = 0.02;            // m: a waypoint is reached
 // backing off) is left from this close once two corrections have not got nearer; the
 // tracking IK can stop a centimetre or two short near the arm's limits.
 constexpr double kLoose = 0.05;
-constexpr int kMaxCorrections = 8;  // re-aims of one waypoint before moving the body
-constexpr int kMaxBodyRetries = 3;  // body re-positionings for one waypoint
+// The cloth's pinch grasp (docs/simulation.md, "Cloth: the pinch grasp"): the hand points
+// straight down and closes across the cloth's near edge on its middle particle.
+constexpr double kClothEdge = 0.12;      // m from the cloth's centre to its edge particles
+constexpr double kPinchPadReach = 0.10;  // m the pad tips lie below the pointing-down frame
+constexpr double kPinchAbove = 0.06;     // m above the pinch the hand comes down from
+// m: the particle lies between the pads (0.05 m wide, open 0.09 m apart) within this
+// horizontally, and the pads are down on the table within kPinchDown of where they aim.
+constexpr double kPinchArrive = 0.015;
+constexpr double kPinchDown = 0.004;
+constexpr double kPinchTorso = 0.35;    // m: pointing down, the arm reaches 0.70 m ahead only here
+constexpr double kPinchLift = 0.12;     // m: the hanging cloth (0.24 m) clears the table
+constexpr double kPinchBack = 0.20;     // m toward the body before the base moves
+constexpr double kPinchRelease = 0.28;  // m the pinched edge is let go above the target floor
+constexpr double kPinchLateral = 0.15;  // m the cloth lies to the hand's side at the stand
+constexpr int kMaxCorrections = 8;      // re-aims of one waypoint before moving the body
+constexpr int kMaxBodyRetries = 3;      // body re-positionings for one waypoint
 
 Eigen::Vector3d to_base(const core::BaseOdometry& base, const core::Vec3& p_W) {
   const Eigen::Vector3d d(p_W.x - base.x, p_W.y - base.y, p_W.z);
@@ -174,13 +188,36 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
   const bool carrying = s.step >= Step::stow && s.step <= Step::lower;
   const core::Vec3 gaze_W =
       carrying ? s.place_W : core::Vec3{object.x, object.y, object.z + kGraspHeight};
+  // The cloth is pinched from above (the hand points down, its fingers closing along the
+  // approach, across the cloth's edge); a bottle is grasped from the side.
+  const bool pinch = task.kind == sim::ObjectKind::cloth;
   const auto goal_B = [&](const core::Vec3& p_W, const core::Vec3& a_W) {
     const Eigen::Vector3d p = to_base(base, p_W);
     const double yaw = std::atan2(a_W.y, a_W.x) - base.yaw;
-    return core::Pose{
-        core::to_vec3(p),
-        core::to_quat(Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())))};
+    Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    if (pinch) {
+      // Grasp x (approach) down, y (closing) along the heading, z = x × y.
+      const double c = std::cos(yaw), sn = std::sin(yaw);
+      R.col(0) = Eigen::Vector3d(0.0, 0.0, -1.0);
+      R.col(1) = Eigen::Vector3d(c, sn, 0.0);
+      R.col(2) = Eigen::Vector3d(sn, -c, 0.0);
+    }
+    return core::Pose{core::to_vec3(p), core::to_quat(Eigen::Quaterniond(R))};
   };
+  // Where the grasp frame goes for the grasp: beside a bottle's axis at grasp height, or
+  // above the cloth's near edge with the pad tips on the table (the safety layer stops them
+  // safety.end_effectors.touch_clearance above it, where the pads cover the particle).
+  const auto grasp_point = [&](const core::Vec3& a) {
+    if (pinch) {
+      return core::Vec3{object.x - kClothEdge * a.x, object.y - kClothEdge * a.y,
+                        object.z + kPinchPadReach};
+    }
+    return core::Vec3{object.x - kPadReach * a.x, object.y - kPadReach * a.y,
+                      object.z + kGraspHeight};
+  };
+  // How high the hand lifts the object, and how far it pulls it back toward the body.
+  const double lift = pinch ? kPinchLift : task.covered ? 0.04 : 0.10;
+  const double pull = pinch ? kPinchBack : task.covered ? 0.22 : 0.0;
   const auto start_body = [&](const std::array<double, 3>& pose) {
     s.stand = pose;
     s.body.start(pose, t);
@@ -189,16 +226,18 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
   // A waypoint of the hand: reached, or re-aimed, or (unreachable from here) the body moves.
   // best_effort: after two corrections, go on from within `loose` of the waypoint.
   const auto hand_to = [&](const core::Vec3& p_W, const core::Vec3& a_W, Step next,
-                           bool best_effort = false, double loose = 1.0) {
+                           bool best_effort = false, double loose = 1.0, double arrive = kArrive,
+                           double vertical = 1.0) {
     const core::Pose goal = goal_B(p_W, a_W);
     if (!s.waypoint_set) {
       s.hand.reach(goal, t, robot);
       s.waypoint_set = true;
     }
     if (!s.hand.settled(t)) return;
-    const double error =
-        (core::to_eigen(goal.p) - core::to_eigen(robot.arms[core::index(s.side)].X_B_EE.p)).norm();
-    if (error <= kArrive) {
+    const Eigen::Vector3d miss =
+        core::to_eigen(goal.p) - core::to_eigen(robot.arms[core::index(s.side)].X_B_EE.p);
+    const double error = miss.norm();
+    if (error <= arrive && std::abs(miss.z()) <= vertical) {
       s.body_retries = 0;
       s.enter(next, t);
       s.ready_at = t + sample_simple_reaction_s(s.profile, s.rng);
@@ -238,8 +277,9 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
         if (!s.hand.active()) {
           s.hand.press_grip(t);
         } else if (!s.hand.pressing(t)) {
+          const double lateral = pinch ? kPinchLateral : kLateral;
           start_body(s.body.best_stand(task.support, object, kReach,
-                                       s.side == core::Side::left ? kLateral : -kLateral));
+                                       s.side == core::Side::left ? lateral : -lateral));
           s.enter(Step::go_to_object, t);
         }
         break;
@@ -247,9 +287,10 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
       case Step::go_to_object:
         // Standing: the grasp is approached along the robot's heading.
         s.approach = {std::cos(base.yaw), std::sin(base.yaw), 0.0};
-        s.grasp_W = {object.x - kPadReach * s.approach.x, object.y - kPadReach * s.approach.y,
-                     object.z + kGraspHeight};
-        s.body.raise_for(s.grasp_W.z);  // the torso to the grasp's height first
+        s.grasp_W = grasp_point(s.approach);
+        // The torso to the grasp's height first; for a pinch as high as it goes (the arm
+        // pointing down reaches farthest from a high shoulder).
+        s.body.raise_for(pinch ? ParticipantBody::hand_high(kPinchTorso) : s.grasp_W.z);
         s.enter(Step::ready, t);
         break;
       case Step::ready: {
@@ -257,23 +298,30 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
         // safety layer holds a wrist that comes at a table's edge from below its top.
         const double lateral = s.side == core::Side::left ? 0.25 : -0.25;
         hand_to({base.x + 0.36 * s.approach.x - lateral * s.approach.y,
-                 base.y + 0.36 * s.approach.y + lateral * s.approach.x, s.grasp_W.z},
+                 base.y + 0.36 * s.approach.y + lateral * s.approach.x,
+                 s.grasp_W.z + (pinch ? kPinchAbove : 0.0)},
                 s.approach, Step::pre_grasp, true);
         break;
       }
       case Step::pre_grasp:
-        if (!s.waypoint_set) {
-          s.grasp_W = {object.x - kPadReach * s.approach.x, object.y - kPadReach * s.approach.y,
-                       object.z + kGraspHeight};
+        if (!s.waypoint_set) s.grasp_W = grasp_point(s.approach);
+        if (pinch) {  // right above the pinch
+          hand_to({s.grasp_W.x, s.grasp_W.y, s.grasp_W.z + kPinchAbove}, s.approach, Step::grasp);
+        } else {  // in front of the object
+          hand_to({s.grasp_W.x - kApproachDistance * s.approach.x,
+                   s.grasp_W.y - kApproachDistance * s.approach.y, s.grasp_W.z},
+                  s.approach, Step::grasp);
         }
-        hand_to({s.grasp_W.x - kApproachDistance * s.approach.x,
-                 s.grasp_W.y - kApproachDistance * s.approach.y, s.grasp_W.z},
-                s.approach, Step::grasp);
         break;
       case Step::grasp:
         // Aimed where the object stood at the pre-grasp: a person does not chase an object
-        // the fingers nudge; they close the hand around it.
-        hand_to(s.grasp_W, s.approach, Step::close, true);
+        // the fingers nudge; they close the hand around it. A pinch needs the pads down on
+        // the table: re-aimed until they are.
+        if (pinch) {
+          hand_to(s.grasp_W, s.approach, Step::close, false, 1.0, kPinchArrive, kPinchDown);
+        } else {
+          hand_to(s.grasp_W, s.approach, Step::close, true);
+        }
         break;
       case Step::close:
       case Step::open:
@@ -285,29 +333,29 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
         }
         break;
       case Step::lift:
-        hand_to({s.grasp_W.x, s.grasp_W.y, s.grasp_W.z + (task.covered ? 0.04 : 0.10)}, s.approach,
-                Step::pull_back, true, kLoose);
+        hand_to({s.grasp_W.x, s.grasp_W.y, s.grasp_W.z + lift}, s.approach, Step::pull_back, true,
+                kLoose);
         break;
-      case Step::pull_back: {
-        // From under a board: until the fingertips are clear of its front edge.
-        const double back = task.covered ? 0.22 : 0.0;
-        hand_to({s.grasp_W.x - back * s.approach.x, s.grasp_W.y - back * s.approach.y,
-                 s.grasp_W.z + (task.covered ? 0.04 : 0.10)},
+      case Step::pull_back:
+        // From under a board: until the fingertips are clear of its front edge; the cloth:
+        // off the table, so that it hangs clear of everything when the base turns.
+        hand_to({s.grasp_W.x - pull * s.approach.x, s.grasp_W.y - pull * s.approach.y,
+                 s.grasp_W.z + lift},
                 s.approach, Step::stow, true, kLoose);
         break;
-      }
       case Step::stow: {
         // Plan the place from here, then hold the object close and high enough to pass over
         // the target's edge while the body moves.
-        const double lifted = s.grasp_W.z + (task.covered ? 0.04 : 0.10);
+        const double lifted = s.grasp_W.z + lift;
         if (!s.place_planned) {
           const auto [pose, edge] = s.body.best_place_stand(
               task, kReach, s.side == core::Side::left ? kLateral : -kLateral);
           s.stand = pose;
           s.place_approach = {std::cos(pose[2]), std::sin(pose[2]), 0.0};
           const core::Vec3 p = place_point(task, edge, {pose[0], pose[1]});
-          s.place_W = {p.x - kPadReach * s.place_approach.x, p.y - kPadReach * s.place_approach.y,
-                       p.z + kGraspHeight};
+          s.place_W = pinch ? core::Vec3{p.x, p.y, p.z + kPinchRelease + kPinchPadReach}
+                            : core::Vec3{p.x - kPadReach * s.place_approach.x,
+                                         p.y - kPadReach * s.place_approach.y, p.z + kGraspHeight};
           // The torso to the place's height first, while the object is held where it was
           // lifted to (the hand rises with the torso).
           s.body.raise_for(s.place_W.z + 0.04);

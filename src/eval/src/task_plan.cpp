@@ -8,6 +8,14 @@ namespace bodyfollow::eval {
 namespace {
 
 constexpr double kPlaceInset = 0.12;  // m inside the target region's edge
+// m: the cloth is let go this far inside: it hangs 0.24 m from the pinched edge and falls
+// folded around where it hung; let go 0.2 m inside, 5 of 20 scripted drops left a particle
+// over the table's edge (docs/simulation.md, "Cloth: the pinch grasp").
+constexpr double kClothPlaceInset = 0.30;
+
+double place_inset(const ObjectTask& task) {
+  return task.kind == sim::ObjectKind::cloth ? kClothPlaceInset : kPlaceInset;
+}
 
 // A board within half a metre above the point (x, y, z): the object sits under it.
 bool covered_at(const sim::SceneDescription& scene, double x, double y, double z) {
@@ -91,7 +99,7 @@ core::Vec3 place_point(const ObjectTask& task, int edge, const std::array<double
   double lo[2], hi[2];
   for (int k = 0; k < 2; ++k) {
     const double size = a[k + 2] - a[k];
-    const double inset = std::min(kPlaceInset, 0.5 * size);
+    const double inset = std::min(place_inset(task), 0.5 * size);
     lo[k] = a[k] + inset;
     hi[k] = a[k + 2] - inset;
   }

@@ -115,6 +115,7 @@ struct ElbowSafetyConfig {
 struct EndEffectorSafetyConfig {
   double side_clearance = 0.05;
   double top_clearance = 0.03;
+  double touch_clearance = 0.002;
   double base_block_distance = 0.10;
   double torso_block_distance = 0.05;
   double direction_dead_band = 0.2;
@@ -126,8 +127,14 @@ struct EndEffectorSafetyConfig {
              "An end effector below a furniture top and closer than this to its side may not "
              "move toward it (chosen: 5 cm, half the gripper's width).");
     v.number("top_clearance", top_clearance, "m", 0.0, 0.5,
-             "An end effector above a top and closer than this may not move down (chosen: "
-             "3 cm, low enough to wipe or place, above the fingertips).");
+             "An end effector above a top and closer than this may move down only to "
+             "touch_clearance (chosen: 3 cm, more than a hand moves in one tick, so a hand "
+             "coming down is caught before it passes touch_clearance).");
+    v.number("touch_clearance", touch_clearance, "m", 0.0, 0.5,
+             "The closest a guarded fingertip comes to a top from above; no motion down "
+             "below it (chosen: 2 mm, the pinch grasp of the study's cloth, whose 6 mm "
+             "particles the pads reach only with their tips 2 mm above the table; set it to "
+             "top_clearance for a hand that stops wherever it enters the zone).");
     v.number("base_block_distance", base_block_distance, "m", 0.0, 1.0,
              "The base may not translate toward furniture while an end effector below its top "
              "is horizontally closer than this to it (chosen: 10 cm, one second of fast base "
