@@ -190,17 +190,25 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
       carrying ? s.place_W : core::Vec3{object.x, object.y, object.z + kGraspHeight};
   // The cloth is pinched from above (the hand points down, its fingers closing along the
   // approach, across the cloth's edge); a bottle is grasped from the side.
+  // Once off the table the pinching hand turns level, as a bottle is held (the fingers closing
+  // sideways): a level hand reaches farther over the target. (Level with the fingers closing
+  // vertically, the particle resting on the lower pad, 12 of 24 cloth-only trials completed
+  // against 16 of 24: the cloth fell beside the table more often.)
   const bool pinch = task.kind == sim::ObjectKind::cloth;
+  const bool pointing_down = pinch && s.step <= Step::pull_back;
   const auto goal_B = [&](const core::Vec3& p_W, const core::Vec3& a_W) {
     const Eigen::Vector3d p = to_base(base, p_W);
     const double yaw = std::atan2(a_W.y, a_W.x) - base.yaw;
     Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    if (pinch) {
-      // Grasp x (approach) down, y (closing) along the heading, z = x × y.
+    if (pointing_down) {
+      // Grasp x (approach) down, y (closing) along the heading, z = x × y; the left hand
+      // mirrors the right (its y against the heading: the same pinch, the two fingers
+      // swapped), as the arms are mirror images of each other.
       const double c = std::cos(yaw), sn = std::sin(yaw);
+      const double m = s.side == core::Side::left ? -1.0 : 1.0;
       R.col(0) = Eigen::Vector3d(0.0, 0.0, -1.0);
-      R.col(1) = Eigen::Vector3d(c, sn, 0.0);
-      R.col(2) = Eigen::Vector3d(sn, -c, 0.0);
+      R.col(1) = Eigen::Vector3d(m * c, m * sn, 0.0);
+      R.col(2) = Eigen::Vector3d(m * sn, -m * c, 0.0);
     }
     return core::Pose{core::to_vec3(p), core::to_quat(Eigen::Quaterniond(R))};
   };
@@ -353,9 +361,12 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
           s.stand = pose;
           s.place_approach = {std::cos(pose[2]), std::sin(pose[2]), 0.0};
           const core::Vec3 p = place_point(task, edge, {pose[0], pose[1]});
-          s.place_W = pinch ? core::Vec3{p.x, p.y, p.z + kPinchRelease + kPinchPadReach}
-                            : core::Vec3{p.x - kPadReach * s.place_approach.x,
-                                         p.y - kPadReach * s.place_approach.y, p.z + kGraspHeight};
+          // The level pinching hand holds the particle at its pad tips, kPinchPadReach ahead.
+          s.place_W =
+              pinch ? core::Vec3{p.x - kPinchPadReach * s.place_approach.x,
+                                 p.y - kPinchPadReach * s.place_approach.y, p.z + kPinchRelease}
+                    : core::Vec3{p.x - kPadReach * s.place_approach.x,
+                                 p.y - kPadReach * s.place_approach.y, p.z + kGraspHeight};
           // The torso to the place's height first, while the object is held where it was
           // lifted to (the hand rises with the torso).
           s.body.raise_for(s.place_W.z + 0.04);

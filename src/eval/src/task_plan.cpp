@@ -9,9 +9,11 @@ namespace {
 
 constexpr double kPlaceInset = 0.12;  // m inside the target region's edge
 // m: the cloth is let go this far inside: it hangs 0.24 m from the pinched edge and falls
-// folded around where it hung; let go 0.2 m inside, 5 of 20 scripted drops left a particle
-// over the table's edge (docs/simulation.md, "Cloth: the pinch grasp").
-constexpr double kClothPlaceInset = 0.30;
+// folded around where it hung, so farther in is safer (the scripted drops 0.3 m inside all
+// stayed on the table, 0.2 m inside 5 of 20 left a particle over the edge: docs/simulation.md,
+// "Cloth: the pinch grasp"), but 0.3 m inside is out of the level hand's reach from a stand
+// outside the base's damping zone.
+constexpr double kClothPlaceInset = 0.20;
 
 double place_inset(const ObjectTask& task) {
   return task.kind == sim::ObjectKind::cloth ? kClothPlaceInset : kPlaceInset;

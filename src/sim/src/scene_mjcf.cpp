@@ -35,7 +35,11 @@ const char* kClothCollision = " contype=\"4\" conaffinity=\"3\"";
 // out of the pinch when lifted. 0.004 s is the smallest time constant MuJoCo allows at the
 // 2 ms step (2 steps); solmix 100 makes the particle's values win over the pad's and table's
 // defaults in the mix. A pinch now presses in about 0.4 mm (docs/simulation.md, "Cloth").
-const char* kClothContact = " solref=\"0.004 1\" solimp=\"0.95 0.99 0.001\" solmix=\"100\"";
+// solimp 0.99 0.999 (was 0.95 0.99): a soft friction constraint lets a squeezed particle creep
+// under the hanging cloth's weight; at 0.95 0.99 it crept 2.3 mm in 23 s of carrying and then
+// slid out of the pads (a simulated participant's carry to the low table takes 40-70 s); the
+// tenfold impedance margin slows the creep to about 0.05 mm/s.
+const char* kClothContact = " solref=\"0.004 1\" solimp=\"0.99 0.999 0.001\" solmix=\"100\"";
 
 void box_geom(std::ostringstream& out, const std::string& name, double cx, double cy, double bottom,
               double top, double sx, double sy, const std::array<double, 4>& rgba) {
