@@ -16,6 +16,7 @@
 #include "bodyfollow/sim/png_writer.hpp"
 #include "bodyfollow/sim/realtime_pacer.hpp"
 #include "bodyfollow/sim/robot_mjcf.hpp"
+#include "bodyfollow/sim/safety_world_builder.hpp"
 #include "bodyfollow/sim/scene_description.hpp"
 #include "bodyfollow/sim/scene_mjcf.hpp"
 #include "bodyfollow/sim/task_monitor.hpp"
@@ -32,6 +33,7 @@ struct SimOptions {
   std::string mode;  // baseline | coupled: the controller drives the robot
   std::string operator_kind = "scripted";
   bool realtime = false;
+  bool unguarded = false;
   double seconds = 5.0;
   double control_period = 0.01;
   double physics_timestep = 0.002;
@@ -91,6 +93,9 @@ void run_controlled(const SimOptions& o, const sim::SceneDescription& scene) {
   sim::MujocoRobot robot(sim::scene_mjcf_path(data_dir(), o.scene), sim_config);
   const auto model = kinematics::RobotModel::from_urdf_file(default_urdf());
   session::Session loop(config, model, robot);
+  // Guarded like the demo and the study (docs/safety.md, "In the session loop"): the world the
+  // safety layer sees is rebuilt from the simulator every tick.
+  sim::SafetyWorldBuilder world(scene, model, robot);
   const eval::ObjectTask task = eval::scene_tasks(scene, robot.model()).front();
   session::ScriptedOperator scripted(
       eval::scripted_operator_config(task, scene.robot_start, config.controller), task.p_W_start,
@@ -116,10 +121,11 @@ void run_controlled(const SimOptions& o, const sim::SceneDescription& scene) {
     view.robot = loop.observe();
     view.p_W_object = eval::object_position(task, robot.data());
     const bool use_script = o.operator_kind == "scripted" && !scripted.finished();
-    const session::SessionTick& tick = loop.tick(desktop      ? person
-                                                 : use_script ? scripted.act(view)
-                                                              : idle,
-                                                 core::Perception{});
+    const core::OperatorInput& input = desktop ? person : use_script ? scripted.act(view) : idle;
+    const double now = loop.time();
+    const session::SessionTick& tick =
+        o.unguarded ? loop.tick(input, core::Perception{})
+                    : loop.tick(input, world.update(), core::InputTiming{true, now, now});
     if (desktop) desktop->show(tick, robot, config.controller, loop.time() - start);
     monitor.update(robot.data(), robot.time());
     for (const sim::TaskEvent& e : monitor.events()) {
@@ -133,10 +139,11 @@ void run_controlled(const SimOptions& o, const sim::SceneDescription& scene) {
   }
   const core::RobotState& robot_state = loop.observe();
   std::printf(
-      "scene %s, %s control, %s operator: %.2f s simulated, base at (%.3f, %.3f, %.3f rad), "
+      "scene %s, %s control, %s operator, %s: %.2f s simulated, base at (%.3f, %.3f, %.3f rad), "
       "task %s%s\n",
-      o.scene.c_str(), o.mode.c_str(), o.operator_kind.c_str(), loop.time() - start,
-      robot_state.odometry.x, robot_state.odometry.y, robot_state.odometry.yaw,
+      o.scene.c_str(), o.mode.c_str(), o.operator_kind.c_str(),
+      o.unguarded ? "unguarded" : "guarded", loop.time() - start, robot_state.odometry.x,
+      robot_state.odometry.y, robot_state.odometry.yaw,
       monitor.task_complete() ? "complete" : "not complete",
       realtime ? (", worst lag " + std::to_string(worst_lag) + " s").c_str() : "");
   if (desktop) desktop->print_summary(robot_state);
@@ -219,6 +226,9 @@ void add_sim_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--realtime", options->realtime,
                 "Pace to the wall clock (else as fast as possible)");
+  cmd->add_flag("--unguarded", options->unguarded,
+                "With --mode: run the controller without the safety layer (docs/safety.md), as "
+                "the scenario tests' control cases do; for comparisons only, never on a robot");
   cmd->add_option("--seconds", options->seconds, "Simulated time, s")->capture_default_str();
   cmd->add_option("--control-period", options->control_period, "Controller tick, s")
       ->capture_default_str();

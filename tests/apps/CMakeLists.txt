@@ -12,3 +12,12 @@ set_tests_properties(demo_replay_video PROPERTIES ENVIRONMENT "ASAN_OPTIONS=dete
 add_test(NAME study_resume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_resume.sh $<TARGET_FILE:bodyfollow>)
 set_tests_properties(study_resume PROPERTIES TIMEOUT 900)
+
+# `sim --mode` runs the controller guarded by the safety layer unless told otherwise.
+add_test(NAME sim_guarded
+         COMMAND bodyfollow sim --scene training --mode coupled --seconds 1)
+set_tests_properties(sim_guarded PROPERTIES PASS_REGULAR_EXPRESSION "scripted operator, guarded:")
+add_test(NAME sim_unguarded
+         COMMAND bodyfollow sim --scene training --mode coupled --seconds 1 --unguarded)
+set_tests_properties(sim_unguarded PROPERTIES PASS_REGULAR_EXPRESSION
+                     "scripted operator, unguarded:")
