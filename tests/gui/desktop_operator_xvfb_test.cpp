@@ -90,15 +90,16 @@ TEST(DesktopOperatorXvfb, KeysDriveTheSimulatedRobot) {
     _exit(127);
   }
   ASSERT_GT(sim, 0);
-  // Wait for the window, focus it, then: left controller (1), touchpad up held 2 s (baseline:
-  // base forward); right controller (2), grip (arm control on), W held 1.5 s (hand forward);
-  // Escape quits.
+  // Wait for the window, focus it, then: left controller (1), touchpad down held 4 s
+  // (baseline: base backward, away from the tables: the sim runs guarded, and the safety layer
+  // damps a drive toward the tables 0.24 m ahead to a crawl); right controller (2), grip (arm
+  // control on), W held 1.5 s (hand forward); Escape quits.
   const int typed = std::system(
       "wid=$(timeout 30 xdotool search --sync --name 'bodyfollow desktop operator' | head -1) "
       "&& [ -n \"$wid\" ] && xdotool windowfocus --sync \"$wid\" sleep 1 "
       // Keys are held 0.3 s rather than tapped: a tap shorter than one display frame can be
       // missed when the machine is loaded (the window reads key levels once per frame).
-      "keydown 1 sleep 0.3 keyup 1 keydown Up sleep 2 keyup Up "
+      "keydown 1 sleep 0.3 keyup 1 keydown Down sleep 4 keyup Down "
       "keydown 2 sleep 0.3 keyup 2 keydown g sleep 0.3 keyup g sleep 0.5 "
       "keydown w sleep 1.5 keyup w sleep 0.5 key Escape");
   int status = 0;
@@ -123,9 +124,11 @@ TEST(DesktopOperatorXvfb, KeysDriveTheSimulatedRobot) {
   double x_base = 0.0, y_base = 0.0;
   ASSERT_EQ(std::sscanf(line_from("base at (").c_str(), "base at (%lf, %lf,", &x_base, &y_base), 2)
       << text;
-  // 2 s of the left touchpad fully forward: the base drives forward (odometry starts at 0).
-  EXPECT_GT(x_base, 0.1) << text;
-  EXPECT_LT(std::abs(y_base), 0.5 * x_base) << text;
+  // 4 s of the left touchpad fully back: the base drives backward (odometry starts at 0), in
+  // slow mode (the scene has no fast region): 0.03 m/s, 0.12 m if the sim keeps the wall
+  // clock's pace (under load it lags behind it, so the bound is lower).
+  EXPECT_LT(x_base, -0.05) << text;
+  EXPECT_LT(std::abs(y_base), -0.5 * x_base) << text;
 
   double r0[3], r1[3], r_moved = 0.0;
   ASSERT_EQ(
