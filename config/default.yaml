@@ -431,8 +431,8 @@ safety:
 
     # The closest a guarded fingertip comes to a top from above; no motion down below it (chosen: 2
     # mm, the pinch grasp of the study's cloth, whose 6 mm particles the pads reach only with their
-    # tips 2 mm above the table; set it to top_clearance for a hand that stops wherever it enters
-    # the zone).
+    # tips 2 mm above the table; just below top_clearance, a hand stops about where it enters the
+    # zone).
     # number, m, 0.0 .. 0.5
     touch_clearance: 0.002
 

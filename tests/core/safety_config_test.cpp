@@ -43,6 +43,16 @@ TEST(SafetyConfig, CrossFieldRulesAreChecked) {
   EXPECT_EQ(problems[2].path, "singularity.slow_condition");
 }
 
+// The hand comes down inside top_clearance only to touch_clearance: the touch must lie below
+// the zone's edge.
+TEST(SafetyConfig, TheTouchClearanceMustBeBelowTheTopClearance) {
+  SafetyConfig c;
+  c.end_effectors.touch_clearance = c.end_effectors.top_clearance;
+  const auto problems = config::validate(c);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].path, "end_effectors.touch_clearance");
+}
+
 TEST(SafetyConfig, TheLayerRefusesAnInvalidConfiguration) {
   SafetyConfig c;
   c.watchdog.timeout = -1.0;

@@ -22,12 +22,15 @@ bodyfollow_test(eval_tests
 
 # Not a test: runs simulated-participant trials over seeds and prints the completion table
 # (docs in the report of issue 9).
-add_executable(trial_completion trial_completion_main.cpp)
+# The app's data folder lookup ($BODYFOLLOW_DATA_DIR, else the source tree), shared.
+add_executable(trial_completion trial_completion_main.cpp ${BODYFOLLOW_SOURCE_DIR}/apps/bodyfollow/data_paths.cpp)
+target_include_directories(trial_completion PRIVATE ${BODYFOLLOW_SOURCE_DIR}/apps/bodyfollow)
 target_link_libraries(trial_completion PRIVATE bodyfollow::eval)
 target_compile_definitions(trial_completion PRIVATE BODYFOLLOW_SOURCE_DIR="${BODYFOLLOW_SOURCE_DIR}")
 bodyfollow_apply_flags(trial_completion)
 
-add_executable(trial_trace trial_trace_main.cpp)
+add_executable(trial_trace trial_trace_main.cpp ${BODYFOLLOW_SOURCE_DIR}/apps/bodyfollow/data_paths.cpp)
+target_include_directories(trial_trace PRIVATE ${BODYFOLLOW_SOURCE_DIR}/apps/bodyfollow)
 target_link_libraries(trial_trace PRIVATE bodyfollow::eval)
 target_compile_definitions(trial_trace PRIVATE BODYFOLLOW_SOURCE_DIR="${BODYFOLLOW_SOURCE_DIR}")
 bodyfollow_apply_flags(trial_trace)

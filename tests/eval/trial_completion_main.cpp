@@ -12,7 +12,7 @@
 #include "bodyfollow/eval/participant_profile.hpp"
 #include "bodyfollow/eval/study_protocol.hpp"
 #include "bodyfollow/eval/trial_runner.hpp"
-#include "tool_data_dir.hpp"
+#include "data_paths.hpp"
 
 int main(int argc, char** argv) {
   using namespace bodyfollow;
@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
       // The study's time limits (Phase II runs longer).
       if (spec.phase == "II")
         spec.time_limit_s = eval::StudyProtocolOptions{}.phase_two_time_limit_s;
-      spec.data_dir = eval::tool_data_dir();
+      spec.data_dir = app::data_dir();
       spec.log_path = dir / (task + "_" + interface + "_" + std::to_string(seed) + ".bflog");
       std::filesystem::remove(spec.log_path);
       const eval::TrialResult r = eval::run_trial(spec);

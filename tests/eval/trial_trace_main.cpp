@@ -14,7 +14,7 @@
 #include "bodyfollow/eval/participant_profile.hpp"
 #include "bodyfollow/eval/study_protocol.hpp"
 #include "bodyfollow/eval/trial_runner_loop.hpp"
-#include "tool_data_dir.hpp"
+#include "data_paths.hpp"
 
 int main(int argc, char** argv) {
   using namespace bodyfollow;
@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   spec.profile = eval::sample_participant_profile(profile_seed);
   if (spec.phase == "II") spec.time_limit_s = eval::StudyProtocolOptions{}.phase_two_time_limit_s;
   const double period = argc > 4 ? std::atof(argv[4]) : 1.0;
-  spec.data_dir = eval::tool_data_dir();
+  spec.data_dir = app::data_dir();
   spec.log_path = std::filesystem::temp_directory_path() / "trial_trace.bflog";
   std::filesystem::remove(spec.log_path);
   eval::TrialLoop loop(spec);

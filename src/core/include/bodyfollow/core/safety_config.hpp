@@ -133,8 +133,8 @@ struct EndEffectorSafetyConfig {
     v.number("touch_clearance", touch_clearance, "m", 0.0, 0.5,
              "The closest a guarded fingertip comes to a top from above; no motion down "
              "below it (chosen: 2 mm, the pinch grasp of the study's cloth, whose 6 mm "
-             "particles the pads reach only with their tips 2 mm above the table; set it to "
-             "top_clearance for a hand that stops wherever it enters the zone).");
+             "particles the pads reach only with their tips 2 mm above the table; just "
+             "below top_clearance, a hand stops about where it enters the zone).");
     v.number("base_block_distance", base_block_distance, "m", 0.0, 1.0,
              "The base may not translate toward furniture while an end effector below its top "
              "is horizontally closer than this to it (chosen: 10 cm, one second of fast base "
@@ -145,6 +145,10 @@ struct EndEffectorSafetyConfig {
     v.number("direction_dead_band", direction_dead_band, "", 0.0, 1.0,
              "A base axis direction is blocked when the unit direction toward the furniture "
              "has a component above this along it (0.2: within about 78 deg of the axis).");
+  }
+
+  void check(const std::string& path, std::vector<config::Problem>& out) const {
+    require_below(path, "touch_clearance", touch_clearance, "top_clearance", top_clearance, out);
   }
 };
 
