@@ -16,6 +16,30 @@
 #include "bodyfollow/eval/trial_runner_loop.hpp"
 #include "data_paths.hpp"
 
+namespace {
+
+// The base directions the safety layer refuses, as letters (F B L R; - for none).
+std::string blocked_directions(const bodyfollow::core::MotionBlocks& b) {
+  std::string out;
+  if (b.forward) out += 'F';
+  if (b.backward) out += 'B';
+  if (b.left) out += 'L';
+  if (b.right) out += 'R';
+  return out.empty() ? "-" : out;
+}
+
+// Which base directions are refused and what the base filter did (d damped, s stopped,
+// f fallback).
+std::string base_filter(const bodyfollow::core::SafetyReport& safety) {
+  std::string out = blocked_directions(safety.blocks);
+  if (safety.base.damped) out += " d";
+  if (safety.base.stopped) out += " s";
+  if (safety.base.fallback) out += " f";
+  return out;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace bodyfollow;
   if (argc < 4) {
@@ -60,7 +84,9 @@ int main(int argc, char** argv) {
     const core::SafetyReport& safety = tick.safety;
     std::printf(
         "%5.1f %-20s %6.2f %5.2f %5.2f %5.3f | %5.2f %5.2f %5.2f | %5.2f %5.2f %5.2f | %5.2f "
-        "%5.2f %5.2f | %d %.3f %d/%.2f %d %5.2f %d%s | C %5.2f %5.2f %5.2f%s\n",
+        "%5.2f %5.2f | %d %.3f %d/%.2f %d %5.2f %d%s | C %5.2f %5.2f %5.2f%s | v %5.2f %5.2f -> "
+        "%5.2f "
+        "%5.2f %s\n",
         t, activity.c_str(), tick.robot.odometry.x, tick.robot.odometry.y, tick.robot.odometry.yaw,
         tick.robot.torso, ee.p.x, ee.p.y, ee.p.z, target.p.x, target.p.y, target.p.z, object[0],
         object[1], object[2], static_cast<int>(tick.ik[side].status),
@@ -71,7 +97,9 @@ int main(int argc, char** argv) {
         tick.commands.arms[side].gripper == core::GripperCommand::closed ? " closed" : "",
         tick.input.hands[side].X_O_C.p.x, tick.input.hands[side].X_O_C.p.y,
         tick.input.hands[side].X_O_C.p.z,
-        tick.commands.arms[side].mode == core::ArmMode::active ? " active" : "");
+        tick.commands.arms[side].mode == core::ArmMode::active ? " active" : "",
+        safety.base.requested.vx, safety.base.requested.vy, safety.base.commanded.vx,
+        safety.base.commanded.vy, base_filter(safety).c_str());
   }
   const eval::TrialResult r = loop.finish();
   std::printf("%s %s task %.1f s\n", r.completed ? "completed" : "FAILED", r.failure.c_str(),

@@ -18,6 +18,16 @@ constexpr double kDriveTolerance = 0.08;  // m: standing close enough (the hand 
 constexpr double kGazeMargin = 0.08;      // rad kept inside a coupling threshold, or past it
 constexpr double kPushBeyond = 0.03;      // m the hand is held past the region's boundary
 constexpr double kMaxHold = 4.0;          // s: a long press is re-judged after this long
+// A drive the safety layer refuses (the robot stays put, the wrist shows red) is noticed after
+// a reaction time and this long a look; the hand then comes in toward this x (B: about over
+// the base's front half, clear of furniture the base may stand at), and a forward push
+// goes this much higher each time. After this many refusals the body stays where it is.
+constexpr double kNoticeRefusal = 0.5;
+constexpr double kClearOfFurniture = 0.25;
+constexpr double kPullIn = 0.15;  // m: at most this far in at a time (a held object swings)
+constexpr double kRefusedRaise = 0.07;
+constexpr int kMaxRefusedDrives = 3;
+constexpr double kRefusedShare = 0.1;  // of the asked velocity: below it the base is held
 constexpr double kHalfLength = 0.3585, kHalfWidth = 0.2485;  // safety.base footprint
 // m from the base centre to any furniture for a turn at a useful speed: the corners (0.44 m)
 // plus most of the safety layer's slow-down distance, within which it damps the base
@@ -153,6 +163,9 @@ std::pair<std::array<double, 3>, int> ParticipantBody::best_place_stand(const Ob
 void ParticipantBody::start(const std::array<double, 3>& pose, double t) {
   goal_ = pose;
   blocked_pushes_ = 0;
+  refused_drives_ = 0;
+  refused_since_ = -1.0;
+  refused_rest_x_ = std::numeric_limits<double>::infinity();
   detour_.reset();
   heading_.reset();
   motion_ = Motion::none;
@@ -219,6 +232,23 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
     const std::size_t arm = core::index(hand.side());
     elbow_alert_ = safety->alerts.elbow[arm] ||
                    (safety->alerts.wrist[arm] && safety->arms[arm].end_effector.removed > 0.02);
+    // Refused: the direction is blocked (a hand beside furniture), or the base filter lets
+    // almost none of the asked velocity through (an obstacle at the stop distance, or
+    // constraints it cannot meet together): the robot does not move.
+    const core::MotionBlocks& b = safety->blocks;
+    const bool driving = motion_ == Motion::push || motion_ == Motion::pad_drive;
+    const bool blocked = push_axis_ == 0 ? (push_sign_ > 0.0 ? b.forward : b.backward)
+                                         : (push_sign_ > 0.0 ? b.left : b.right);
+    const double asked = push_axis_ == 0 ? safety->base.requested.vx : safety->base.requested.vy;
+    const double let = push_axis_ == 0 ? safety->base.commanded.vx : safety->base.commanded.vy;
+    const bool held =
+        asked * push_sign_ > 0.0 && let * push_sign_ < kRefusedShare * asked * push_sign_;
+    const bool refused = driving && (blocked || held);
+    if (!refused) {
+      refused_since_ = -1.0;
+    } else if (refused_since_ < 0.0) {
+      refused_since_ = t;
+    }
   }
   if (!busy() && torso_goal_ < 0.0) return;
   const std::array<double, 3> goal =
@@ -251,6 +281,11 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
       }
       return;
     case Motion::pad_drive:
+      if (drive_refused(t)) {
+        left_pad_ = {};  // the thumb comes off the pad
+        clear_hand_of_furniture(t, robot, hand);
+        return;
+      }
       if (left_pad_.done(t)) {
         motion_ = Motion::none;
         ready_at_ = t + sample_simple_reaction_s(profile_, rng_);
@@ -287,6 +322,10 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
         hand.reach(rest_B_, t + sample_simple_reaction_s(profile_, rng_), robot);
         motion_ = Motion::none;
         ready_at_ = t + 0.5;
+        return;
+      }
+      if (drive_refused(t)) {
+        clear_hand_of_furniture(t, robot, hand);
         return;
       }
       if (std::abs(e[push_axis_]) < kDriveTolerance * 0.5 + v * reaction ||
@@ -345,8 +384,16 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
   // what it holds against the robot's body.
   const bool backing_loaded =
       carrying_ && coupled(modes.base_forward_backward) && distance > kDriveTolerance;
-  if (!detour_ && !heading_ && (distance > kFaceTheWay || backing_loaded) &&
-      e[0] < -0.5 * distance && rotation_free(robot.odometry.x, robot.odometry.y)) {
+  // Sideways toward the other arm's side: the loaded hand would be held past the region's far
+  // edge, across the body, where the arm cannot hold what it carries level. Face that way and
+  // drive forward instead, as one turns to walk where the free hand points.
+  const double hand_side = hand.side() == core::Side::left ? 1.0 : -1.0;
+  const bool crossing_loaded = carrying_ && coupled(modes.base_sideways) &&
+                               distance > kDriveTolerance && std::abs(e[1]) > std::abs(e[0]) &&
+                               e[1] * hand_side < 0.0;
+  if (!detour_ && !heading_ &&
+      (((distance > kFaceTheWay || backing_loaded) && e[0] < -0.5 * distance) || crossing_loaded) &&
+      rotation_free(robot.odometry.x, robot.odometry.y)) {
     heading_ = std::atan2(wy, wx);
     return;
   }
@@ -399,10 +446,14 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
     rest_B_.p.y = std::clamp(ee.p.y, r.y_min + 0.05, r.y_max - 0.05);
     // Near shoulder height, where the arm reaches farthest (a push the arm cannot follow
     // would leave the IK's best effort wandering).
-    const double raise = blocked_pushes_ > 0 ? 0.07 : 0.0;
+    // After a refused forward push the hand also goes higher, over what it was beside.
+    const double raise =
+        (blocked_pushes_ > 0 ? 0.07 : 0.0) +
+        (push_axis_ == 0 && push_sign_ > 0.0 ? kRefusedRaise * refused_drives_ : 0.0);
     const double top = hand_high(robot.torso) + raise;
     rest_B_.p.z = std::clamp(ee.p.z, top - 0.15, top);
     if (blocked_pushes_ > 0) rest_B_.p.x = std::max(rest_B_.p.x, 0.40);
+    rest_B_.p.x = std::min(rest_B_.p.x, refused_rest_x_);
     core::Pose push = rest_B_;
     if (push_axis_ == 0) {
       push.p.x = push_sign_ > 0.0 ? r.x_max + kPushBeyond : r.x_min - kPushBeyond;
@@ -418,6 +469,34 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
     left_pad_ = plan_pad_press(profile_, angle, kLeftPadAlternatives, hold, t, rng_);
     motion_ = Motion::pad_drive;
   }
+}
+
+bool ParticipantBody::drive_refused(double t) const {
+  return refused_since_ >= 0.0 && t - refused_since_ > profile_.simple_reaction_s + kNoticeRefusal;
+}
+
+void ParticipantBody::clear_hand_of_furniture(double t, const core::RobotState& robot,
+                                              ParticipantHand& hand) {
+  ++refused_drives_;
+  refused_since_ = -1.0;
+  motion_ = Motion::none;
+  ready_at_ = t + 0.5;
+  if (refused_drives_ > kMaxRefusedDrives) {
+    // The robot will not go nearer with the hand where it can be: stand here; the task plan
+    // reaches from here or moves the body again.
+    goal_.reset();
+    detour_.reset();
+    heading_.reset();
+    if (hand.active()) hand.reach(rest_B_, t + sample_simple_reaction_s(profile_, rng_), robot);
+    return;
+  }
+  if (!hand.active()) return;
+  // The hand in toward the body, away from what it is beside.
+  core::Pose in = robot.arms[core::index(hand.side())].X_B_EE;
+  in.p.x = std::max(std::min(in.p.x, kClearOfFurniture), in.p.x - kPullIn);
+  refused_rest_x_ = in.p.x;
+  rest_B_ = in;
+  hand.reach(in, t + sample_simple_reaction_s(profile_, rng_), robot);
 }
 
 void ParticipantBody::look_at(const core::Vec3& p_W, double t, const core::RobotState& robot) {

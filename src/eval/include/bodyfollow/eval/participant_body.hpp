@@ -7,6 +7,7 @@
 // (rotation) and holding the hand past the workspace region (eq. 5, translation) in coupled
 // control. Outside an intended turn a coupled-control participant keeps their gaze inside
 // the thresholds (what training teaches: looking far turns the robot).
+#include <limits>
 #include <optional>
 #include <string_view>
 #include <utility>
@@ -74,6 +75,10 @@ class ParticipantBody {
   void set_torso_goal(double torso);
   void end_torso_motion(double t);
   void decide(double t, const core::RobotState& robot, ParticipantHand& hand);
+  // After a drive the safety layer refused for a reaction time: end it and move the hand
+  // clear of the furniture it is beside before the next drive.
+  [[nodiscard]] bool drive_refused(double t) const;
+  void clear_hand_of_furniture(double t, const core::RobotState& robot, ParticipantHand& hand);
   [[nodiscard]] bool rotation_free(double x, double y) const;
   [[nodiscard]] std::optional<std::array<double, 3>> open_spot(
       const core::BaseOdometry& base, const std::array<double, 3>& goal) const;
@@ -88,6 +93,13 @@ class ParticipantBody {
   bool carrying_ = false;
   bool elbow_alert_ = false;  // the operating arm's elbow or wrist alert of the last tick
   int blocked_pushes_ = 0;    // pushes ended by an elbow alert (this body move)
+  // The safety layer refuses the base direction being driven (a hand beside furniture; the
+  // display shows the wrist red and the robot does not move): since when (< 0: not now), and
+  // how often this body move.
+  double refused_since_ = -1.0;
+  int refused_drives_ = 0;
+  // B: how far out the hand rests after a refusal (+inf: no refusal moved it yet)
+  double refused_rest_x_ = std::numeric_limits<double>::infinity();
   core::RobotState robot_;
   std::optional<std::array<double, 3>> goal_;
   std::optional<std::array<double, 3>> detour_;  // backing away to turn in the open

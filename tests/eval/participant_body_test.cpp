@@ -1,0 +1,73 @@
+// The simulated participant's body moves against a safety layer that refuses them
+// (participant_body.cpp, drive_refused): without the simulator, since the participant only
+// reads the robot state and the safety report it is given, so hand-made ones are the real
+// input here, not doubles. Before this rule a participant held the touchpad (or the hand past
+// the region) for as long as the trial lasted while the safety layer kept the base still.
+#include <gtest/gtest.h>
+
+#include "bodyfollow/core/channel_modes.hpp"
+#include "bodyfollow/core/controller_config.hpp"
+#include "bodyfollow/core/safety_report.hpp"
+#include "bodyfollow/eval/participant_body.hpp"
+#include "bodyfollow/eval/participant_hand.hpp"
+#include "bodyfollow/eval/participant_profile.hpp"
+
+namespace bodyfollow::eval {
+namespace {
+
+struct DriveOutcome {
+  bool still_driving = false;  // the body move is still in progress at the end
+  int presses = 0;             // left touchpad press onsets
+};
+
+// A baseline participant asked to drive 1 m straight ahead, while the robot stays where it is
+// for 60 s; the safety report either refuses the forward drive (a hand beside furniture) or
+// lets it through.
+DriveOutcome drive_ahead(bool refused) {
+  const ParticipantProfile profile = sample_participant_profile(5);
+  HumanRandom rng(5);
+  const core::ControllerConfig controller;
+  ParticipantBody body(profile, controller, rng);
+  ParticipantHand hand(profile, rng);
+  hand.set_side(core::Side::right);
+  const core::ChannelModes modes = core::all_channels(core::ChannelMode::baseline);
+  core::RobotState robot;
+  robot.torso = 0.15;
+  body.start({1.0, 0.0, 0.0}, 0.0);
+  HeadNoise noise(profile, 5);
+  DriveOutcome out;
+  bool was_pressed = false;
+  for (int k = 0; k < 6000; ++k) {
+    const double t = 0.01 * k;
+    core::OperatorInput input;
+    body.write(t, input, noise);
+    const bool pressed = input.hands[core::index(core::Side::left)].touchpad.pressed;
+    if (pressed && !was_pressed) ++out.presses;
+    was_pressed = pressed;
+    core::SafetyReport safety;
+    safety.base.requested.vx = pressed ? controller.base.translation_speed_slow : 0.0;
+    safety.base.commanded.vx = refused ? 0.0 : safety.base.requested.vx;
+    safety.blocks.forward = refused;
+    body.begin_tick(t, robot, &safety, modes, hand);
+  }
+  out.still_driving = body.busy();
+  return out;
+}
+
+TEST(ParticipantBody, ARefusedDriveEndsAfterAFewTriesInsteadOfPressingForever) {
+  const DriveOutcome refused = drive_ahead(true);
+  EXPECT_FALSE(refused.still_driving);
+  EXPECT_GE(refused.presses, 2);  // it tried again (after moving the hand in) before stopping
+  EXPECT_LE(refused.presses, 5);
+}
+
+TEST(ParticipantBody, ADriveTheSafetyLayerLetsThroughKeepsGoing) {
+  // The same robot that does not move, but nothing refused: the participant keeps driving
+  // (they do not give up on a slow robot, only on one the display shows held).
+  const DriveOutcome free = drive_ahead(false);
+  EXPECT_TRUE(free.still_driving);
+  EXPECT_GE(free.presses, 5);
+}
+
+}  // namespace
+}  // namespace bodyfollow::eval
