@@ -25,7 +25,8 @@ constexpr double kMaxHold = 4.0;          // s: a long press is re-judged after 
 constexpr double kNoticeRefusal = 0.5;
 constexpr double kClearOfFurniture = 0.25;
 constexpr double kPullIn = 0.15;  // m: at most this far in at a time (a held object swings)
-constexpr double kRefusedRaise = 0.07;
+// m higher a push goes after an elbow alert ended the last one, and per refused forward push.
+constexpr double kRaiseAfterBlock = 0.07;
 constexpr int kMaxRefusedDrives = 3;
 constexpr double kRefusedShare = 0.1;  // of the asked velocity: below it the base is held
 constexpr double kHalfLength = 0.3585, kHalfWidth = 0.2485;  // safety.base footprint
@@ -232,7 +233,8 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
     const std::size_t arm = core::index(hand.side());
     elbow_alert_ = safety->alerts.elbow[arm] ||
                    (safety->alerts.wrist[arm] && safety->arms[arm].end_effector.removed > 0.02);
-    // Refused: the direction is blocked (a hand beside furniture), or the base filter lets
+    // Refused: the direction is blocked (a hand beside furniture; the controller then asks
+    // for nothing that way, so this is not seen in the velocities), or the base filter lets
     // almost none of the asked velocity through (an obstacle at the stop distance, or
     // constraints it cannot meet together): the robot does not move.
     const core::MotionBlocks& b = safety->blocks;
@@ -319,9 +321,7 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
         // The elbow came close to something (red on the display, the arm is held): bring the
         // hand back in and push again higher up, clear of what the elbow met.
         ++blocked_pushes_;
-        hand.reach(rest_B_, t + sample_simple_reaction_s(profile_, rng_), robot);
-        motion_ = Motion::none;
-        ready_at_ = t + 0.5;
+        end_push(t, robot, hand, rest_B_);
         return;
       }
       if (drive_refused(t)) {
@@ -330,9 +330,7 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
       }
       if (std::abs(e[push_axis_]) < kDriveTolerance * 0.5 + v * reaction ||
           e[push_axis_] * push_sign_ < 0.0) {
-        hand.reach(rest_B_, t + sample_simple_reaction_s(profile_, rng_), robot);
-        motion_ = Motion::none;
-        ready_at_ = t + 0.5;
+        end_push(t, robot, hand, rest_B_);
       }
       return;
     case Motion::none:
@@ -447,9 +445,9 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
     // Near shoulder height, where the arm reaches farthest (a push the arm cannot follow
     // would leave the IK's best effort wandering).
     // After a refused forward push the hand also goes higher, over what it was beside.
-    const double raise =
-        (blocked_pushes_ > 0 ? 0.07 : 0.0) +
-        (push_axis_ == 0 && push_sign_ > 0.0 ? kRefusedRaise * refused_drives_ : 0.0);
+    const int raises =
+        (blocked_pushes_ > 0 ? 1 : 0) + (push_axis_ == 0 && push_sign_ > 0.0 ? refused_drives_ : 0);
+    const double raise = kRaiseAfterBlock * raises;
     const double top = hand_high(robot.torso) + raise;
     rest_B_.p.z = std::clamp(ee.p.z, top - 0.15, top);
     if (blocked_pushes_ > 0) rest_B_.p.x = std::max(rest_B_.p.x, 0.40);
@@ -475,19 +473,27 @@ bool ParticipantBody::drive_refused(double t) const {
   return refused_since_ >= 0.0 && t - refused_since_ > profile_.simple_reaction_s + kNoticeRefusal;
 }
 
+void ParticipantBody::end_push(double t, const core::RobotState& robot, ParticipantHand& hand,
+                               const core::Pose& back_to) {
+  hand.reach(back_to, t + sample_simple_reaction_s(profile_, rng_), robot);
+  motion_ = Motion::none;
+  ready_at_ = t + 0.5;
+}
+
 void ParticipantBody::clear_hand_of_furniture(double t, const core::RobotState& robot,
                                               ParticipantHand& hand) {
   ++refused_drives_;
   refused_since_ = -1.0;
+  const bool pushing = motion_ == Motion::push;
   motion_ = Motion::none;
   ready_at_ = t + 0.5;
   if (refused_drives_ > kMaxRefusedDrives) {
     // The robot will not go nearer with the hand where it can be: stand here; the task plan
-    // reaches from here or moves the body again.
+    // reaches from here or moves the body again. A pushing hand comes back to where it was.
     goal_.reset();
     detour_.reset();
     heading_.reset();
-    if (hand.active()) hand.reach(rest_B_, t + sample_simple_reaction_s(profile_, rng_), robot);
+    if (pushing) end_push(t, robot, hand, rest_B_);
     return;
   }
   if (!hand.active()) return;
@@ -496,7 +502,7 @@ void ParticipantBody::clear_hand_of_furniture(double t, const core::RobotState& 
   in.p.x = std::max(std::min(in.p.x, kClearOfFurniture), in.p.x - kPullIn);
   refused_rest_x_ = in.p.x;
   rest_B_ = in;
-  hand.reach(in, t + sample_simple_reaction_s(profile_, rng_), robot);
+  end_push(t, robot, hand, in);
 }
 
 void ParticipantBody::look_at(const core::Vec3& p_W, double t, const core::RobotState& robot) {

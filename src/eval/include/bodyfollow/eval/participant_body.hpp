@@ -78,6 +78,10 @@ class ParticipantBody {
   // After a drive the safety layer refused for a reaction time: end it and move the hand
   // clear of the furniture it is beside before the next drive.
   [[nodiscard]] bool drive_refused(double t) const;
+  // A push or drive is over: the hand goes to `back_to` (after a reaction time) and the next
+  // judgement comes 0.5 s later.
+  void end_push(double t, const core::RobotState& robot, ParticipantHand& hand,
+                const core::Pose& back_to);
   void clear_hand_of_furniture(double t, const core::RobotState& robot, ParticipantHand& hand);
   [[nodiscard]] bool rotation_free(double x, double y) const;
   [[nodiscard]] std::optional<std::array<double, 3>> open_spot(
