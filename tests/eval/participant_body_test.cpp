@@ -69,5 +69,66 @@ TEST(ParticipantBody, ADriveTheSafetyLayerLetsThroughKeepsGoing) {
   EXPECT_GE(free.presses, 5);
 }
 
+struct TurnOutcome {
+  bool still_turning = false;  // the body move is still in progress at the end
+  int turns = 0;               // turn onsets (right touchpad presses or deliberate gazes)
+};
+
+// A participant asked to turn a quarter left on the spot, in the middle of a room too small to
+// turn in freely (walls 0.6 m away on every side, so no spot nearby has more room), while the
+// robot stays where it is for 60 s; the safety report either holds the turn (the base filter
+// lets none of it through) or lets it through.
+TurnOutcome turn_in_place(core::ChannelMode mode, bool refused) {
+  const ParticipantProfile profile = sample_participant_profile(7);
+  HumanRandom rng(7);
+  const core::ControllerConfig controller;
+  ParticipantBody body(profile, controller, rng);
+  body.set_furniture({Footprint{-1.0, -1.0, -0.6, 1.0}, Footprint{0.6, -1.0, 1.0, 1.0},
+                      Footprint{-1.0, -1.0, 1.0, -0.6}, Footprint{-1.0, 0.6, 1.0, 1.0}});
+  ParticipantHand hand(profile, rng);
+  hand.set_side(core::Side::right);
+  const core::ChannelModes modes = core::all_channels(mode);
+  core::RobotState robot;
+  robot.torso = 0.15;
+  body.start({0.0, 0.0, 1.57}, 0.0);
+  HeadNoise noise(profile, 7);
+  TurnOutcome out;
+  bool was_turning = false;
+  for (int k = 0; k < 6000; ++k) {
+    const double t = 0.01 * k;
+    core::OperatorInput input;
+    body.write(t, input, noise);
+    const bool turning = mode == core::ChannelMode::baseline
+                             ? input.hands[core::index(core::Side::right)].touchpad.pressed
+                             : body.motion() == "gaze_turn";
+    if (turning && !was_turning) ++out.turns;
+    was_turning = turning;
+    core::SafetyReport safety;
+    safety.base.requested.wz = turning ? controller.base.rotation_speed_slow : 0.0;
+    safety.base.commanded.wz = refused ? 0.0 : safety.base.requested.wz;
+    body.begin_tick(t, robot, &safety, modes, hand);
+  }
+  out.still_turning = body.busy();
+  return out;
+}
+
+TEST(ParticipantBody, ARefusedTurnWithNowhereRoomierEndsInsteadOfTurningForever) {
+  for (const core::ChannelMode mode : {core::ChannelMode::baseline, core::ChannelMode::coupled}) {
+    const TurnOutcome refused = turn_in_place(mode, true);
+    EXPECT_FALSE(refused.still_turning) << core::kChannelModeNames[static_cast<std::size_t>(mode)];
+    EXPECT_EQ(refused.turns, 1) << core::kChannelModeNames[static_cast<std::size_t>(mode)];
+  }
+}
+
+TEST(ParticipantBody, ATurnTheSafetyLayerLetsThroughKeepsGoing) {
+  // The robot does not turn (it stays put in this test) but nothing is refused: the
+  // participant keeps at it, as with a slow robot.
+  for (const core::ChannelMode mode : {core::ChannelMode::baseline, core::ChannelMode::coupled}) {
+    const TurnOutcome free = turn_in_place(mode, false);
+    EXPECT_TRUE(free.still_turning) << core::kChannelModeNames[static_cast<std::size_t>(mode)];
+    EXPECT_GE(free.turns, 1) << core::kChannelModeNames[static_cast<std::size_t>(mode)];
+  }
+}
+
 }  // namespace
 }  // namespace bodyfollow::eval

@@ -84,9 +84,8 @@ int main(int argc, char** argv) {
     const core::SafetyReport& safety = tick.safety;
     std::printf(
         "%5.1f %-20s %6.2f %5.2f %5.2f %5.3f | %5.2f %5.2f %5.2f | %5.2f %5.2f %5.2f | %5.2f "
-        "%5.2f %5.2f | %d %.3f %d/%.2f %d %5.2f %d%s | C %5.2f %5.2f %5.2f%s | v %5.2f %5.2f -> "
-        "%5.2f "
-        "%5.2f %s\n",
+        "%5.2f %5.2f | %d %.3f %d/%.2f %d %5.2f %d%s | C %5.2f %5.2f %5.2f%s | v %5.2f %5.2f "
+        "%5.2f -> %5.2f %5.2f %5.2f %s\n",
         t, activity.c_str(), tick.robot.odometry.x, tick.robot.odometry.y, tick.robot.odometry.yaw,
         tick.robot.torso, ee.p.x, ee.p.y, ee.p.z, target.p.x, target.p.y, target.p.z, object[0],
         object[1], object[2], static_cast<int>(tick.ik[side].status),
@@ -98,8 +97,9 @@ int main(int argc, char** argv) {
         tick.input.hands[side].X_O_C.p.x, tick.input.hands[side].X_O_C.p.y,
         tick.input.hands[side].X_O_C.p.z,
         tick.commands.arms[side].mode == core::ArmMode::active ? " active" : "",
-        safety.base.requested.vx, safety.base.requested.vy, safety.base.commanded.vx,
-        safety.base.commanded.vy, base_filter(safety).c_str());
+        safety.base.requested.vx, safety.base.requested.vy, safety.base.requested.wz,
+        safety.base.commanded.vx, safety.base.commanded.vy, safety.base.commanded.wz,
+        base_filter(safety).c_str());
   }
   const eval::TrialResult r = loop.finish();
   std::printf("%s %s task %.1f s\n", r.completed ? "completed" : "FAILED", r.failure.c_str(),

@@ -34,6 +34,8 @@ constexpr double kHalfLength = 0.3585, kHalfWidth = 0.2485;  // safety.base foot
 // plus most of the safety layer's slow-down distance, within which it damps the base
 // (safety.base.slow_distance 0.5 m).
 constexpr double kTurnRadius = 0.75;
+// m more room than here that makes a spot worth stepping to when nowhere near is open enough.
+constexpr double kRoomierBy = 0.1;
 // The grasp frame's comfortable heights (B) with the torso at kTorsoReference; they rise and
 // fall with the torso. The band the study's trials reach without straining the arm: 0.55 m
 // (organizing's lower board) to 0.90 m (above it the arm nears its limits at 0.45 m ahead).
@@ -68,21 +70,31 @@ ParticipantBody::ParticipantBody(const ParticipantProfile& profile,
 std::optional<std::array<double, 3>> ParticipantBody::open_spot(
     const core::BaseOdometry& base, const std::array<double, 3>& goal) const {
   // The nearest point (in 8 directions, 0.25 m apart) where the base can turn, the one nearer
-  // the goal among equally near ones. A person sees where the room is open.
+  // the goal among equally near ones. A person sees where the room is open. Where no point
+  // nearby is open enough (a cramped room), the roomiest one, if it is clearly roomier than
+  // here: the turn there is slower (the safety layer damps it) but not refused.
   std::optional<std::array<double, 3>> best;
   double best_cost = std::numeric_limits<double>::infinity();
+  std::optional<std::array<double, 3>> roomiest;
+  double most_room = clearance(base.x, base.y) + kRoomierBy;
   for (const double distance : {0.25, 0.5, 0.75}) {
     for (int k = 0; k < 8; ++k) {
       const double a = base.yaw + k * std::numbers::pi / 4.0;
       const std::array<double, 3> p{base.x + distance * std::cos(a),
                                     base.y + distance * std::sin(a), base.yaw};
-      if (!rotation_free(p[0], p[1]) || !base_fits(furniture_, p, kHalfLength, kHalfWidth, 0.10)) {
-        continue;
-      }
+      if (!base_fits(furniture_, p, kHalfLength, kHalfWidth, 0.10)) continue;
       // Carrying under coupled control, backing up means pulling the loaded hand in past the
       // region's back edge, against the robot's own arm: any other way out is better.
       const bool awkward = carrying_ && coupled(modes_.base_forward_backward) &&
                            std::cos(k * std::numbers::pi / 4.0) < -0.3;
+      const double room = clearance(p[0], p[1]);
+      if (room < kTurnRadius) {
+        if (room - (awkward ? kRoomierBy : 0.0) > most_room) {
+          most_room = room - (awkward ? kRoomierBy : 0.0);
+          roomiest = p;
+        }
+        continue;
+      }
       const double cost =
           distance + 0.1 * std::hypot(goal[0] - p[0], goal[1] - p[1]) + (awkward ? 1.0 : 0.0);
       if (cost < best_cost) {
@@ -92,14 +104,17 @@ std::optional<std::array<double, 3>> ParticipantBody::open_spot(
     }
     if (best) return best;
   }
-  return best;
+  return roomiest;
+}
+
+double ParticipantBody::clearance(double x, double y) const {
+  double room = std::numeric_limits<double>::infinity();
+  for (const Footprint& f : furniture_) room = std::min(room, distance_to(f, x, y));
+  return room;
 }
 
 bool ParticipantBody::rotation_free(double x, double y) const {
-  for (const Footprint& f : furniture_) {
-    if (distance_to(f, x, y) < kTurnRadius) return false;
-  }
-  return true;
+  return clearance(x, y) >= kTurnRadius;
 }
 
 std::array<double, 3> ParticipantBody::best_stand(const Footprint& area, const core::Vec3& p,
@@ -237,15 +252,23 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
     // for nothing that way, so this is not seen in the velocities), or the base filter lets
     // almost none of the asked velocity through (an obstacle at the stop distance, or
     // constraints it cannot meet together): the robot does not move.
+    // A turn likewise: the base filter holds a turn that would swing the base into what is
+    // near (it damps the turn with the clearance and stops it at the stop distance).
     const core::MotionBlocks& b = safety->blocks;
     const bool driving = motion_ == Motion::push || motion_ == Motion::pad_drive;
-    const bool blocked = push_axis_ == 0 ? (push_sign_ > 0.0 ? b.forward : b.backward)
-                                         : (push_sign_ > 0.0 ? b.left : b.right);
-    const double asked = push_axis_ == 0 ? safety->base.requested.vx : safety->base.requested.vy;
-    const double let = push_axis_ == 0 ? safety->base.commanded.vx : safety->base.commanded.vy;
-    const bool held =
-        asked * push_sign_ > 0.0 && let * push_sign_ < kRefusedShare * asked * push_sign_;
-    const bool refused = driving && (blocked || held);
+    const bool turning = motion_ == Motion::gaze_turn || motion_ == Motion::pad_turn;
+    const double sign = turning ? turn_sign_ : push_sign_;
+    const bool blocked = turning           ? (sign > 0.0 ? b.turn_left : b.turn_right)
+                         : push_axis_ == 0 ? (sign > 0.0 ? b.forward : b.backward)
+                                           : (sign > 0.0 ? b.left : b.right);
+    const double asked = turning           ? safety->base.requested.wz
+                         : push_axis_ == 0 ? safety->base.requested.vx
+                                           : safety->base.requested.vy;
+    const double let = turning           ? safety->base.commanded.wz
+                       : push_axis_ == 0 ? safety->base.commanded.vx
+                                         : safety->base.commanded.vy;
+    const bool held = asked * sign > 0.0 && let * sign < kRefusedShare * asked * sign;
+    const bool refused = (driving || turning) && (blocked || held);
     if (!refused) {
       refused_since_ = -1.0;
     } else if (refused_since_ < 0.0) {
@@ -270,6 +293,11 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
   // their reaction time of anticipation.
   switch (motion_) {
     case Motion::pad_turn:
+      if (drive_refused(t)) {
+        right_pad_ = {};  // the thumb comes off the pad
+        step_into_room(t, robot, goal);
+        return;
+      }
       if (right_pad_.done(t)) {
         motion_ = Motion::none;
         ready_at_ = t + sample_simple_reaction_s(profile_, rng_);
@@ -311,6 +339,10 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
       return;
     }
     case Motion::gaze_turn:
+      if (drive_refused(t)) {
+        step_into_room(t, robot, goal);  // the gaze comes back inside the threshold
+        return;
+      }
       if (std::abs(e_yaw) < kYawTolerance * 0.5 + w * reaction || e_yaw * turn_sign_ < 0.0) {
         motion_ = Motion::none;
         ready_at_ = t + 0.5;
@@ -503,6 +535,24 @@ void ParticipantBody::clear_hand_of_furniture(double t, const core::RobotState& 
   refused_rest_x_ = in.p.x;
   rest_B_ = in;
   end_push(t, robot, hand, in);
+}
+
+void ParticipantBody::step_into_room(double t, const core::RobotState& robot,
+                                     const std::array<double, 3>& goal) {
+  ++refused_drives_;
+  refused_since_ = -1.0;
+  motion_ = Motion::none;
+  ready_at_ = t + 0.5;
+  const auto room =
+      refused_drives_ > kMaxRefusedDrives ? std::nullopt : open_spot(robot.odometry, goal);
+  if (room) {
+    detour_ = room;
+    return;
+  }
+  // Nowhere roomier: stand here; the task plan reaches from here or moves the body again.
+  goal_.reset();
+  detour_.reset();
+  heading_.reset();
 }
 
 void ParticipantBody::look_at(const core::Vec3& p_W, double t, const core::RobotState& robot) {

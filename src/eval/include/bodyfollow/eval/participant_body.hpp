@@ -83,6 +83,11 @@ class ParticipantBody {
   void end_push(double t, const core::RobotState& robot, ParticipantHand& hand,
                 const core::Pose& back_to);
   void clear_hand_of_furniture(double t, const core::RobotState& robot, ParticipantHand& hand);
+  // A turn the safety layer refused: step to a roomier spot nearby and turn there, or, after
+  // kMaxRefusedDrives refusals or with nowhere roomier, stand here.
+  void step_into_room(double t, const core::RobotState& robot, const std::array<double, 3>& goal);
+  // m from (x, y) to the nearest furniture footprint.
+  [[nodiscard]] double clearance(double x, double y) const;
   [[nodiscard]] bool rotation_free(double x, double y) const;
   [[nodiscard]] std::optional<std::array<double, 3>> open_spot(
       const core::BaseOdometry& base, const std::array<double, 3>& goal) const;
