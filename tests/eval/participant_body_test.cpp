@@ -69,6 +69,47 @@ TEST(ParticipantBody, ADriveTheSafetyLayerLetsThroughKeepsGoing) {
   EXPECT_GE(free.presses, 5);
 }
 
+// A coupled-control participant asked to drive 1 m ahead by holding the hand past the region,
+// while the safety layer shows the operating arm's elbow red (the arm held) the whole time.
+int elbow_alerted_pushes(bool alert) {
+  const ParticipantProfile profile = sample_participant_profile(9);
+  HumanRandom rng(9);
+  const core::ControllerConfig controller;
+  ParticipantBody body(profile, controller, rng);
+  ParticipantHand hand(profile, rng);
+  hand.set_side(core::Side::right);
+  const core::ChannelModes modes = core::all_channels(core::ChannelMode::coupled);
+  core::RobotState robot;
+  robot.torso = 0.15;
+  body.start({1.0, 0.0, 0.0}, 0.0);
+  HeadNoise noise(profile, 9);
+  int pushes = 0;
+  bool was_pushing = false;
+  for (int k = 0; k < 6000; ++k) {
+    const double t = 0.01 * k;
+    core::OperatorInput input;
+    body.write(t, input, noise);
+    hand.write(t, robot, {}, input.hands[core::index(core::Side::right)]);
+    const bool pushing = body.motion() == "push";
+    if (pushing && !was_pushing) ++pushes;
+    was_pushing = pushing;
+    core::SafetyReport safety;
+    safety.alerts.elbow[core::index(core::Side::right)] = alert;
+    body.begin_tick(t, robot, &safety, modes, hand);
+  }
+  EXPECT_EQ(body.busy(), !alert);
+  return pushes;
+}
+
+TEST(ParticipantBody, PushesEndedByAnElbowAlertStopAfterAFewTries) {
+  // Before the limit a participant pushed, saw the red elbow, pulled back and pushed again
+  // for as long as the trial lasted.
+  const int alerted = elbow_alerted_pushes(true);
+  EXPECT_GE(alerted, 2);
+  EXPECT_LE(alerted, 4);
+  EXPECT_GE(elbow_alerted_pushes(false), 1);  // without the alert the push goes on
+}
+
 struct TurnOutcome {
   bool still_turning = false;  // the body move is still in progress at the end
   int turns = 0;               // turn onsets (right touchpad presses or deliberate gazes)

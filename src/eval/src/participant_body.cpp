@@ -351,9 +351,11 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
     case Motion::push:
       if (elbow_alert_) {
         // The elbow came close to something (red on the display, the arm is held): bring the
-        // hand back in and push again higher up, clear of what the elbow met.
+        // hand back in and push again higher up, clear of what the elbow met; after as many
+        // tries as a refused drive gets, stand here (the task plan takes over).
         ++blocked_pushes_;
         end_push(t, robot, hand, rest_B_);
+        if (blocked_pushes_ > kMaxRefusedDrives) stand_here();
         return;
       }
       if (drive_refused(t)) {
@@ -522,9 +524,7 @@ void ParticipantBody::clear_hand_of_furniture(double t, const core::RobotState& 
   if (refused_drives_ > kMaxRefusedDrives) {
     // The robot will not go nearer with the hand where it can be: stand here; the task plan
     // reaches from here or moves the body again. A pushing hand comes back to where it was.
-    goal_.reset();
-    detour_.reset();
-    heading_.reset();
+    stand_here();
     if (pushing) end_push(t, robot, hand, rest_B_);
     return;
   }
@@ -549,7 +549,10 @@ void ParticipantBody::step_into_room(double t, const core::RobotState& robot,
     detour_ = room;
     return;
   }
-  // Nowhere roomier: stand here; the task plan reaches from here or moves the body again.
+  stand_here();  // nowhere roomier
+}
+
+void ParticipantBody::stand_here() {
   goal_.reset();
   detour_.reset();
   heading_.reset();

@@ -86,6 +86,9 @@ class ParticipantBody {
   // A turn the safety layer refused: step to a roomier spot nearby and turn there, or, after
   // kMaxRefusedDrives refusals or with nowhere roomier, stand here.
   void step_into_room(double t, const core::RobotState& robot, const std::array<double, 3>& goal);
+  // Give up this body move where the robot is; the task plan reaches from here or moves the
+  // body again.
+  void stand_here();
   // m from (x, y) to the nearest furniture footprint.
   [[nodiscard]] double clearance(double x, double y) const;
   [[nodiscard]] bool rotation_free(double x, double y) const;
