@@ -5,6 +5,10 @@
 // the region) for as long as the trial lasted while the safety layer kept the base still.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cstdint>
+#include <vector>
+
 #include "bodyfollow/core/channel_modes.hpp"
 #include "bodyfollow/core/controller_config.hpp"
 #include "bodyfollow/core/safety_report.hpp"
@@ -15,149 +19,134 @@
 namespace bodyfollow::eval {
 namespace {
 
-struct DriveOutcome {
-  bool still_driving = false;  // the body move is still in progress at the end
-  int presses = 0;             // left touchpad press onsets
+// What a 60 s run at 100 Hz showed: how often the watched action began, and whether the body
+// move was still in progress at the end.
+struct Outcome {
+  int onsets = 0;
+  bool still_busy = false;
 };
 
-// A baseline participant asked to drive 1 m straight ahead, while the robot stays where it is
-// for 60 s; the safety report either refuses the forward drive (a hand beside furniture) or
-// lets it through.
-DriveOutcome drive_ahead(bool refused) {
-  const ParticipantProfile profile = sample_participant_profile(5);
-  HumanRandom rng(5);
+// A participant (profile `seed`, the right hand operating, every channel in `mode`) asked to
+// move the body to `goal` among `furniture`, while the robot stays where it is. Each tick
+// `on(input, body)` says whether the watched action is on, and `report(on, safety)` fills the
+// safety report the participant sees.
+template <class On, class Report>
+Outcome run_against_a_still_robot(std::uint64_t seed, core::ChannelMode mode,
+                                  const std::array<double, 3>& goal,
+                                  std::vector<Footprint> furniture, On on, Report report) {
+  const ParticipantProfile profile = sample_participant_profile(seed);
+  HumanRandom rng(seed);
   const core::ControllerConfig controller;
   ParticipantBody body(profile, controller, rng);
-  ParticipantHand hand(profile, rng);
-  hand.set_side(core::Side::right);
-  const core::ChannelModes modes = core::all_channels(core::ChannelMode::baseline);
-  core::RobotState robot;
-  robot.torso = 0.15;
-  body.start({1.0, 0.0, 0.0}, 0.0);
-  HeadNoise noise(profile, 5);
-  DriveOutcome out;
-  bool was_pressed = false;
-  for (int k = 0; k < 6000; ++k) {
-    const double t = 0.01 * k;
-    core::OperatorInput input;
-    body.write(t, input, noise);
-    const bool pressed = input.hands[core::index(core::Side::left)].touchpad.pressed;
-    if (pressed && !was_pressed) ++out.presses;
-    was_pressed = pressed;
-    core::SafetyReport safety;
-    safety.base.requested.vx = pressed ? controller.base.translation_speed_slow : 0.0;
-    safety.base.commanded.vx = refused ? 0.0 : safety.base.requested.vx;
-    safety.blocks.forward = refused;
-    body.begin_tick(t, robot, &safety, modes, hand);
-  }
-  out.still_driving = body.busy();
-  return out;
-}
-
-TEST(ParticipantBody, ARefusedDriveEndsAfterAFewTriesInsteadOfPressingForever) {
-  const DriveOutcome refused = drive_ahead(true);
-  EXPECT_FALSE(refused.still_driving);
-  EXPECT_GE(refused.presses, 2);  // it tried again (after moving the hand in) before stopping
-  EXPECT_LE(refused.presses, 5);
-}
-
-TEST(ParticipantBody, ADriveTheSafetyLayerLetsThroughKeepsGoing) {
-  // The same robot that does not move, but nothing refused: the participant keeps driving
-  // (they do not give up on a slow robot, only on one the display shows held).
-  const DriveOutcome free = drive_ahead(false);
-  EXPECT_TRUE(free.still_driving);
-  EXPECT_GE(free.presses, 5);
-}
-
-// A coupled-control participant asked to drive 1 m ahead by holding the hand past the region,
-// while the safety layer shows the operating arm's elbow red (the arm held) the whole time.
-int elbow_alerted_pushes(bool alert) {
-  const ParticipantProfile profile = sample_participant_profile(9);
-  HumanRandom rng(9);
-  const core::ControllerConfig controller;
-  ParticipantBody body(profile, controller, rng);
-  ParticipantHand hand(profile, rng);
-  hand.set_side(core::Side::right);
-  const core::ChannelModes modes = core::all_channels(core::ChannelMode::coupled);
-  core::RobotState robot;
-  robot.torso = 0.15;
-  body.start({1.0, 0.0, 0.0}, 0.0);
-  HeadNoise noise(profile, 9);
-  int pushes = 0;
-  bool was_pushing = false;
-  for (int k = 0; k < 6000; ++k) {
-    const double t = 0.01 * k;
-    core::OperatorInput input;
-    body.write(t, input, noise);
-    hand.write(t, robot, {}, input.hands[core::index(core::Side::right)]);
-    const bool pushing = body.motion() == "push";
-    if (pushing && !was_pushing) ++pushes;
-    was_pushing = pushing;
-    core::SafetyReport safety;
-    safety.alerts.elbow[core::index(core::Side::right)] = alert;
-    body.begin_tick(t, robot, &safety, modes, hand);
-  }
-  EXPECT_EQ(body.busy(), !alert);
-  return pushes;
-}
-
-TEST(ParticipantBody, PushesEndedByAnElbowAlertStopAfterAFewTries) {
-  // Before the limit a participant pushed, saw the red elbow, pulled back and pushed again
-  // for as long as the trial lasted.
-  const int alerted = elbow_alerted_pushes(true);
-  EXPECT_GE(alerted, 2);
-  EXPECT_LE(alerted, 4);
-  EXPECT_GE(elbow_alerted_pushes(false), 1);  // without the alert the push goes on
-}
-
-struct TurnOutcome {
-  bool still_turning = false;  // the body move is still in progress at the end
-  int turns = 0;               // turn onsets (right touchpad presses or deliberate gazes)
-};
-
-// A participant asked to turn a quarter left on the spot, in the middle of a room too small to
-// turn in freely (walls 0.6 m away on every side, so no spot nearby has more room), while the
-// robot stays where it is for 60 s; the safety report either holds the turn (the base filter
-// lets none of it through) or lets it through.
-TurnOutcome turn_in_place(core::ChannelMode mode, bool refused) {
-  const ParticipantProfile profile = sample_participant_profile(7);
-  HumanRandom rng(7);
-  const core::ControllerConfig controller;
-  ParticipantBody body(profile, controller, rng);
-  body.set_furniture({Footprint{-1.0, -1.0, -0.6, 1.0}, Footprint{0.6, -1.0, 1.0, 1.0},
-                      Footprint{-1.0, -1.0, 1.0, -0.6}, Footprint{-1.0, 0.6, 1.0, 1.0}});
+  body.set_furniture(std::move(furniture));
   ParticipantHand hand(profile, rng);
   hand.set_side(core::Side::right);
   const core::ChannelModes modes = core::all_channels(mode);
   core::RobotState robot;
   robot.torso = 0.15;
-  body.start({0.0, 0.0, 1.57}, 0.0);
-  HeadNoise noise(profile, 7);
-  TurnOutcome out;
-  bool was_turning = false;
+  body.start(goal, 0.0);
+  HeadNoise noise(profile, seed);
+  Outcome out;
+  bool was_on = false;
   for (int k = 0; k < 6000; ++k) {
     const double t = 0.01 * k;
     core::OperatorInput input;
     body.write(t, input, noise);
-    const bool turning = mode == core::ChannelMode::baseline
-                             ? input.hands[core::index(core::Side::right)].touchpad.pressed
-                             : body.motion() == "gaze_turn";
-    if (turning && !was_turning) ++out.turns;
-    was_turning = turning;
+    hand.write(t, robot, {}, input.hands[core::index(core::Side::right)]);
+    const bool is_on = on(input, body);
+    if (is_on && !was_on) ++out.onsets;
+    was_on = is_on;
     core::SafetyReport safety;
-    safety.base.requested.wz = turning ? controller.base.rotation_speed_slow : 0.0;
-    safety.base.commanded.wz = refused ? 0.0 : safety.base.requested.wz;
+    report(is_on, safety);
     body.begin_tick(t, robot, &safety, modes, hand);
   }
-  out.still_turning = body.busy();
+  out.still_busy = body.busy();
   return out;
+}
+
+const core::ControllerConfig kController;
+
+// A baseline participant asked to drive 1 m straight ahead; the safety report either refuses
+// the forward drive (a hand beside furniture) or lets it through. Counts left-pad presses.
+Outcome drive_ahead(bool refused) {
+  return run_against_a_still_robot(
+      5, core::ChannelMode::baseline, {1.0, 0.0, 0.0}, {},
+      [](const core::OperatorInput& input, const ParticipantBody&) {
+        return input.hands[core::index(core::Side::left)].touchpad.pressed;
+      },
+      [refused](bool pressed, core::SafetyReport& safety) {
+        safety.base.requested.vx = pressed ? kController.base.translation_speed_slow : 0.0;
+        safety.base.commanded.vx = refused ? 0.0 : safety.base.requested.vx;
+        safety.blocks.forward = refused;
+      });
+}
+
+TEST(ParticipantBody, ARefusedDriveEndsAfterAFewTriesInsteadOfPressingForever) {
+  const Outcome refused = drive_ahead(true);
+  EXPECT_FALSE(refused.still_busy);
+  EXPECT_GE(refused.onsets, 2);  // it tried again (after moving the hand in) before stopping
+  EXPECT_LE(refused.onsets, 5);
+}
+
+TEST(ParticipantBody, ADriveTheSafetyLayerLetsThroughKeepsGoing) {
+  // The same robot that does not move, but nothing refused: the participant keeps driving
+  // (they do not give up on a slow robot, only on one the display shows held).
+  const Outcome free = drive_ahead(false);
+  EXPECT_TRUE(free.still_busy);
+  EXPECT_GE(free.onsets, 5);
+}
+
+// A coupled-control participant asked to drive 1 m ahead by holding the hand past the region,
+// while the safety layer shows the operating arm's elbow red (the arm held) the whole time, or
+// not at all. Counts pushes.
+Outcome push_ahead(bool elbow_alert) {
+  return run_against_a_still_robot(
+      9, core::ChannelMode::coupled, {1.0, 0.0, 0.0}, {},
+      [](const core::OperatorInput&, const ParticipantBody& body) {
+        return body.motion() == "push";
+      },
+      [elbow_alert](bool, core::SafetyReport& safety) {
+        safety.alerts.elbow[core::index(core::Side::right)] = elbow_alert;
+      });
+}
+
+TEST(ParticipantBody, PushesEndedByAnElbowAlertStopAfterAFewTries) {
+  // Before the limit a participant pushed, saw the red elbow, pulled back and pushed again
+  // for as long as the trial lasted.
+  const Outcome alerted = push_ahead(true);
+  EXPECT_FALSE(alerted.still_busy);
+  EXPECT_GE(alerted.onsets, 2);
+  EXPECT_LE(alerted.onsets, 4);
+  const Outcome free = push_ahead(false);  // without the alert the push goes on
+  EXPECT_TRUE(free.still_busy);
+  EXPECT_GE(free.onsets, 1);
+}
+
+// A participant asked to turn a quarter left on the spot, in the middle of a room too small to
+// turn in freely (walls 0.6 m away on every side, so no spot nearby has more room); the
+// safety report either holds the turn (the base filter lets none of it through) or lets it
+// through. Counts turn onsets (right-pad presses or deliberate gazes).
+Outcome turn_in_place(core::ChannelMode mode, bool refused) {
+  return run_against_a_still_robot(
+      7, mode, {0.0, 0.0, 1.57},
+      {Footprint{-1.0, -1.0, -0.6, 1.0}, Footprint{0.6, -1.0, 1.0, 1.0},
+       Footprint{-1.0, -1.0, 1.0, -0.6}, Footprint{-1.0, 0.6, 1.0, 1.0}},
+      [mode](const core::OperatorInput& input, const ParticipantBody& body) {
+        return mode == core::ChannelMode::baseline
+                   ? input.hands[core::index(core::Side::right)].touchpad.pressed
+                   : body.motion() == "gaze_turn";
+      },
+      [refused](bool turning, core::SafetyReport& safety) {
+        safety.base.requested.wz = turning ? kController.base.rotation_speed_slow : 0.0;
+        safety.base.commanded.wz = refused ? 0.0 : safety.base.requested.wz;
+      });
 }
 
 TEST(ParticipantBody, ARefusedTurnWithNowhereRoomierEndsInsteadOfTurningForever) {
   for (const core::ChannelMode mode : {core::ChannelMode::baseline, core::ChannelMode::coupled}) {
-    const TurnOutcome refused = turn_in_place(mode, true);
-    EXPECT_FALSE(refused.still_turning) << core::kChannelModeNames[static_cast<std::size_t>(mode)];
-    EXPECT_EQ(refused.turns, 1) << core::kChannelModeNames[static_cast<std::size_t>(mode)];
+    const Outcome refused = turn_in_place(mode, true);
+    EXPECT_FALSE(refused.still_busy) << core::kChannelModeNames[static_cast<std::size_t>(mode)];
+    EXPECT_EQ(refused.onsets, 1) << core::kChannelModeNames[static_cast<std::size_t>(mode)];
   }
 }
 
@@ -165,9 +154,9 @@ TEST(ParticipantBody, ATurnTheSafetyLayerLetsThroughKeepsGoing) {
   // The robot does not turn (it stays put in this test) but nothing is refused: the
   // participant keeps at it, as with a slow robot.
   for (const core::ChannelMode mode : {core::ChannelMode::baseline, core::ChannelMode::coupled}) {
-    const TurnOutcome free = turn_in_place(mode, false);
-    EXPECT_TRUE(free.still_turning) << core::kChannelModeNames[static_cast<std::size_t>(mode)];
-    EXPECT_GE(free.turns, 1) << core::kChannelModeNames[static_cast<std::size_t>(mode)];
+    const Outcome free = turn_in_place(mode, false);
+    EXPECT_TRUE(free.still_busy) << core::kChannelModeNames[static_cast<std::size_t>(mode)];
+    EXPECT_GE(free.onsets, 1) << core::kChannelModeNames[static_cast<std::size_t>(mode)];
   }
 }
 

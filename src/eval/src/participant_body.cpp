@@ -241,40 +241,7 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
                                  ParticipantHand& hand) {
   robot_ = robot;
   modes_ = modes;
-  if (safety != nullptr) {
-    slow_ = safety->speed.mode == core::BaseSpeedMode::slow;
-    // The elbow shown red (the arm is held), or the wrist red with the hand's motion toward a
-    // box taken out (it does not follow the controller).
-    const std::size_t arm = core::index(hand.side());
-    elbow_alert_ = safety->alerts.elbow[arm] ||
-                   (safety->alerts.wrist[arm] && safety->arms[arm].end_effector.removed > 0.02);
-    // Refused: the direction is blocked (a hand beside furniture; the controller then asks
-    // for nothing that way, so this is not seen in the velocities), or the base filter lets
-    // almost none of the asked velocity through (an obstacle at the stop distance, or
-    // constraints it cannot meet together): the robot does not move.
-    // A turn likewise: the base filter holds a turn that would swing the base into what is
-    // near (it damps the turn with the clearance and stops it at the stop distance).
-    const core::MotionBlocks& b = safety->blocks;
-    const bool driving = motion_ == Motion::push || motion_ == Motion::pad_drive;
-    const bool turning = motion_ == Motion::gaze_turn || motion_ == Motion::pad_turn;
-    const double sign = turning ? turn_sign_ : push_sign_;
-    const bool blocked = turning           ? (sign > 0.0 ? b.turn_left : b.turn_right)
-                         : push_axis_ == 0 ? (sign > 0.0 ? b.forward : b.backward)
-                                           : (sign > 0.0 ? b.left : b.right);
-    const double asked = turning           ? safety->base.requested.wz
-                         : push_axis_ == 0 ? safety->base.requested.vx
-                                           : safety->base.requested.vy;
-    const double let = turning           ? safety->base.commanded.wz
-                       : push_axis_ == 0 ? safety->base.commanded.vx
-                                         : safety->base.commanded.vy;
-    const bool held = asked * sign > 0.0 && let * sign < kRefusedShare * asked * sign;
-    const bool refused = (driving || turning) && (blocked || held);
-    if (!refused) {
-      refused_since_ = -1.0;
-    } else if (refused_since_ < 0.0) {
-      refused_since_ = t;
-    }
-  }
+  if (safety != nullptr) see_safety(t, *safety, hand);
   if (!busy() && torso_goal_ < 0.0) return;
   const std::array<double, 3> goal =
       detour_ ? *detour_
@@ -500,6 +467,42 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
     const double hold = std::clamp(std::abs(e[push_axis_]) / v - reaction, 0.0, kMaxHold);
     left_pad_ = plan_pad_press(profile_, angle, kLeftPadAlternatives, hold, t, rng_);
     motion_ = Motion::pad_drive;
+  }
+}
+
+void ParticipantBody::see_safety(double t, const core::SafetyReport& safety,
+                                 const ParticipantHand& hand) {
+  slow_ = safety.speed.mode == core::BaseSpeedMode::slow;
+  // The elbow shown red (the arm is held), or the wrist red with the hand's motion toward a
+  // box taken out (it does not follow the controller).
+  const std::size_t arm = core::index(hand.side());
+  elbow_alert_ = safety.alerts.elbow[arm] ||
+                 (safety.alerts.wrist[arm] && safety.arms[arm].end_effector.removed > 0.02);
+  // Refused: the direction is blocked (a hand beside furniture; the controller then asks for
+  // nothing that way, so this is not seen in the velocities), or the base filter lets almost
+  // none of the asked velocity through (an obstacle at the stop distance, or constraints it
+  // cannot meet together): the robot does not move. A turn likewise: the base filter holds a
+  // turn that would swing the base into what is near (it damps the turn with the clearance
+  // and stops it at the stop distance).
+  const core::MotionBlocks& b = safety.blocks;
+  const bool driving = motion_ == Motion::push || motion_ == Motion::pad_drive;
+  const bool turning = motion_ == Motion::gaze_turn || motion_ == Motion::pad_turn;
+  const double sign = turning ? turn_sign_ : push_sign_;
+  const bool blocked = turning           ? (sign > 0.0 ? b.turn_left : b.turn_right)
+                       : push_axis_ == 0 ? (sign > 0.0 ? b.forward : b.backward)
+                                         : (sign > 0.0 ? b.left : b.right);
+  const double asked = turning           ? safety.base.requested.wz
+                       : push_axis_ == 0 ? safety.base.requested.vx
+                                         : safety.base.requested.vy;
+  const double let = turning           ? safety.base.commanded.wz
+                     : push_axis_ == 0 ? safety.base.commanded.vx
+                                       : safety.base.commanded.vy;
+  const bool held = asked * sign > 0.0 && let * sign < kRefusedShare * asked * sign;
+  const bool refused = (driving || turning) && (blocked || held);
+  if (!refused) {
+    refused_since_ = -1.0;
+  } else if (refused_since_ < 0.0) {
+    refused_since_ = t;
   }
 }
 

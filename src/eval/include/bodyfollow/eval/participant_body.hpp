@@ -74,7 +74,9 @@ class ParticipantBody {
   enum class Motion { none, pad_turn, pad_drive, pad_torso, gaze_turn, gaze_tilt, lift_push, push };
   void set_torso_goal(double torso);
   void end_torso_motion(double t);
-  void decide(double t, const core::RobotState& robot, ParticipantHand& hand);
+  // What the display shows this tick: the base's speed mode, the operating arm's alerts, and
+  // whether the drive or turn in progress is refused (since when).
+  void see_safety(double t, const core::SafetyReport& safety, const ParticipantHand& hand);
   // After a drive the safety layer refused for a reaction time: end it and move the hand
   // clear of the furniture it is beside before the next drive.
   [[nodiscard]] bool drive_refused(double t) const;
