@@ -19,6 +19,8 @@
 namespace bodyfollow::eval {
 namespace {
 
+const core::ControllerConfig kController;
+
 // What a 60 s run at 100 Hz showed: how often the watched action began, and whether the body
 // move was still in progress at the end.
 struct Outcome {
@@ -36,8 +38,7 @@ Outcome run_against_a_still_robot(std::uint64_t seed, core::ChannelMode mode,
                                   std::vector<Footprint> furniture, On on, Report report) {
   const ParticipantProfile profile = sample_participant_profile(seed);
   HumanRandom rng(seed);
-  const core::ControllerConfig controller;
-  ParticipantBody body(profile, controller, rng);
+  ParticipantBody body(profile, kController, rng);
   body.set_furniture(std::move(furniture));
   ParticipantHand hand(profile, rng);
   hand.set_side(core::Side::right);
@@ -63,8 +64,6 @@ Outcome run_against_a_still_robot(std::uint64_t seed, core::ChannelMode mode,
   out.still_busy = body.busy();
   return out;
 }
-
-const core::ControllerConfig kController;
 
 // A baseline participant asked to drive 1 m straight ahead; the safety report either refuses
 // the forward drive (a hand beside furniture) or lets it through. Counts left-pad presses.

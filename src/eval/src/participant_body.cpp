@@ -89,8 +89,9 @@ std::optional<std::array<double, 3>> ParticipantBody::open_spot(
                            std::cos(k * std::numbers::pi / 4.0) < -0.3;
       const double room = clearance(p[0], p[1]);
       if (room < kTurnRadius) {
-        if (room - (awkward ? kRoomierBy : 0.0) > most_room) {
-          most_room = room - (awkward ? kRoomierBy : 0.0);
+        const double worth = room - (awkward ? kRoomierBy : 0.0);
+        if (worth > most_room) {
+          most_room = worth;
           roomiest = p;
         }
         continue;
@@ -517,13 +518,17 @@ void ParticipantBody::end_push(double t, const core::RobotState& robot, Particip
   ready_at_ = t + 0.5;
 }
 
-void ParticipantBody::clear_hand_of_furniture(double t, const core::RobotState& robot,
-                                              ParticipantHand& hand) {
+void ParticipantBody::count_refusal(double t) {
   ++refused_drives_;
   refused_since_ = -1.0;
-  const bool pushing = motion_ == Motion::push;
   motion_ = Motion::none;
   ready_at_ = t + 0.5;
+}
+
+void ParticipantBody::clear_hand_of_furniture(double t, const core::RobotState& robot,
+                                              ParticipantHand& hand) {
+  const bool pushing = motion_ == Motion::push;
+  count_refusal(t);
   if (refused_drives_ > kMaxRefusedDrives) {
     // The robot will not go nearer with the hand where it can be: stand here; the task plan
     // reaches from here or moves the body again. A pushing hand comes back to where it was.
@@ -542,10 +547,7 @@ void ParticipantBody::clear_hand_of_furniture(double t, const core::RobotState& 
 
 void ParticipantBody::step_into_room(double t, const core::RobotState& robot,
                                      const std::array<double, 3>& goal) {
-  ++refused_drives_;
-  refused_since_ = -1.0;
-  motion_ = Motion::none;
-  ready_at_ = t + 0.5;
+  count_refusal(t);
   const auto room =
       refused_drives_ > kMaxRefusedDrives ? std::nullopt : open_spot(robot.odometry, goal);
   if (room) {

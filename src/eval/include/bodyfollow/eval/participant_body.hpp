@@ -84,6 +84,9 @@ class ParticipantBody {
   // judgement comes 0.5 s later.
   void end_push(double t, const core::RobotState& robot, ParticipantHand& hand,
                 const core::Pose& back_to);
+  // A drive or turn was refused: count it and end the motion; the next judgement comes 0.5 s
+  // later.
+  void count_refusal(double t);
   void clear_hand_of_furniture(double t, const core::RobotState& robot, ParticipantHand& hand);
   // A turn the safety layer refused: step to a roomier spot nearby and turn there, or, after
   // kMaxRefusedDrives refusals or with nowhere roomier, stand here.
