@@ -181,6 +181,7 @@ void ParticipantBody::start(const std::array<double, 3>& pose, double t) {
   goal_ = pose;
   blocked_pushes_ = 0;
   refused_drives_ = 0;
+  refused_turns_ = 0;
   refused_since_ = -1.0;
   refused_rest_x_ = std::numeric_limits<double>::infinity();
   detour_.reset();
@@ -518,8 +519,8 @@ void ParticipantBody::end_push(double t, const core::RobotState& robot, Particip
   ready_at_ = t + 0.5;
 }
 
-void ParticipantBody::count_refusal(double t) {
-  ++refused_drives_;
+void ParticipantBody::count_refusal(double t, int& refusals) {
+  ++refusals;
   refused_since_ = -1.0;
   motion_ = Motion::none;
   ready_at_ = t + 0.5;
@@ -528,7 +529,7 @@ void ParticipantBody::count_refusal(double t) {
 void ParticipantBody::clear_hand_of_furniture(double t, const core::RobotState& robot,
                                               ParticipantHand& hand) {
   const bool pushing = motion_ == Motion::push;
-  count_refusal(t);
+  count_refusal(t, refused_drives_);
   if (refused_drives_ > kMaxRefusedDrives) {
     // The robot will not go nearer with the hand where it can be: stand here; the task plan
     // reaches from here or moves the body again. A pushing hand comes back to where it was.
@@ -547,9 +548,9 @@ void ParticipantBody::clear_hand_of_furniture(double t, const core::RobotState& 
 
 void ParticipantBody::step_into_room(double t, const core::RobotState& robot,
                                      const std::array<double, 3>& goal) {
-  count_refusal(t);
+  count_refusal(t, refused_turns_);
   const auto room =
-      refused_drives_ > kMaxRefusedDrives ? std::nullopt : open_spot(robot.odometry, goal);
+      refused_turns_ > kMaxRefusedDrives ? std::nullopt : open_spot(robot.odometry, goal);
   if (room) {
     detour_ = room;
     return;

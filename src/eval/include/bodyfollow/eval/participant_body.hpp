@@ -84,9 +84,9 @@ class ParticipantBody {
   // judgement comes 0.5 s later.
   void end_push(double t, const core::RobotState& robot, ParticipantHand& hand,
                 const core::Pose& back_to);
-  // A drive or turn was refused: count it and end the motion; the next judgement comes 0.5 s
-  // later.
-  void count_refusal(double t);
+  // A drive or turn was refused: count it in `refusals` and end the motion; the next
+  // judgement comes 0.5 s later.
+  void count_refusal(double t, int& refusals);
   void clear_hand_of_furniture(double t, const core::RobotState& robot, ParticipantHand& hand);
   // A turn the safety layer refused: step to a roomier spot nearby and turn there, or, after
   // kMaxRefusedDrives refusals or with nowhere roomier, stand here.
@@ -112,9 +112,11 @@ class ParticipantBody {
   int blocked_pushes_ = 0;    // pushes ended by an elbow alert (this body move)
   // The safety layer refuses the base direction being driven (a hand beside furniture; the
   // display shows the wrist red and the robot does not move): since when (< 0: not now), and
-  // how often this body move.
+  // how often this body move: drives (a refused forward push also raises the hand) and turns
+  // are counted apart, each up to kMaxRefusedDrives.
   double refused_since_ = -1.0;
   int refused_drives_ = 0;
+  int refused_turns_ = 0;
   // B: how far out the hand rests after a refusal (+inf: no refusal moved it yet)
   double refused_rest_x_ = std::numeric_limits<double>::infinity();
   core::RobotState robot_;
