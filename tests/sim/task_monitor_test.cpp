@@ -1,6 +1,9 @@
 // TaskMonitor: object positions from the MuJoCo state, the placed / task-complete events of
-// an object put into its target, no grasp without both fingers, no allocation per update.
+// an object put into its target, no grasp without both fingers, a bottle knocked over, no
+// allocation per update.
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "allocation_counter.hpp"
 #include "bodyfollow/sim/mujoco_robot.hpp"
@@ -22,8 +25,8 @@ struct Scene {
     return c;
   }
   // Advances `seconds` in 10 ms ticks; counts the events of each kind (object `object`).
-  std::array<int, 4> run(double seconds) {
-    std::array<int, 4> counts{};
+  std::array<int, kTaskEventNames.size()> run(double seconds) {
+    std::array<int, kTaskEventNames.size()> counts{};
     for (int i = 0; i < static_cast<int>(seconds / 0.01 + 0.5); ++i) {
       robot.advance(0.01);
       monitor.update(robot.data(), robot.time());
@@ -36,14 +39,17 @@ struct Scene {
   TaskMonitor monitor;
 };
 
-// Moves a rigid object's free joint so its bottom centre is at p.
-void put(MujocoRobot& robot, const std::string& name, const Vec3& p) {
+// Moves a rigid object's free joint so its bottom centre is at p, its axis turned by `tilt`
+// (rad) about the world x axis.
+void put(MujocoRobot& robot, const std::string& name, const Vec3& p, double tilt = 0.0) {
   const mjModel& m = robot.model();
   const int body = mj_name2id(&m, mjOBJ_BODY, name.c_str());
   ASSERT_GE(body, 0) << name;
   const int q = m.jnt_qposadr[m.body_jntadr[body]];
   mjData& d = robot.mutable_data();
   for (int k = 0; k < 3; ++k) d.qpos[q + k] = p[static_cast<std::size_t>(k)];
+  const double quat[4] = {std::cos(tilt / 2), std::sin(tilt / 2), 0.0, 0.0};
+  for (int k = 0; k < 4; ++k) d.qpos[q + 3 + k] = quat[k];
   for (int k = 0; k < 6; ++k) d.qvel[m.jnt_dofadr[m.body_jntadr[body]] + k] = 0.0;
   mj_forward(&m, &d);
 }
@@ -91,6 +97,22 @@ TEST(TaskMonitor, AnObjectDroppedOutsideItsTargetIsNotPlaced) {
   EXPECT_EQ(counts[static_cast<std::size_t>(TaskEventKind::placed)], 0);
   EXPECT_EQ(counts[static_cast<std::size_t>(TaskEventKind::grasped)], 0);  // no fingers
   EXPECT_FALSE(s.monitor.placed(0));
+}
+
+TEST(TaskMonitor, ABottleLyingOnItsSideIsKnockedOverOnce) {
+  Scene s("training");
+  const auto standing = s.run(0.5);
+  EXPECT_EQ(standing[static_cast<std::size_t>(TaskEventKind::knocked_over)], 0);
+  EXPECT_FALSE(s.monitor.knocked_over(0));
+  // Laid on its side on the low table: knocked over, reported once however long it lies.
+  put(s.robot, "bottle", {0.85, -0.45, 0.585}, 1.5707963);
+  const auto lying = s.run(1.5);
+  EXPECT_EQ(lying[static_cast<std::size_t>(TaskEventKind::knocked_over)], 1);
+  EXPECT_TRUE(s.monitor.knocked_over(0));
+  // Stood up again: no longer knocked over.
+  put(s.robot, "bottle", {0.85, -0.45, 0.555});
+  s.run(0.5);
+  EXPECT_FALSE(s.monitor.knocked_over(0));
 }
 
 TEST(TaskMonitor, RejectsAModelWithoutTheSceneObjects) {

@@ -55,6 +55,7 @@ constexpr double kPadReach = 0.05;          // m the object's axis lies beyond t
 constexpr double kApproachDistance = 0.12;  // m in front of the grasp pose
 constexpr double kReleaseLift = 0.10;       // m the open hand rises off the object
 constexpr double kWithdraw = 0.15;          // m the open hand backs out before homing
+constexpr double kInsertAbove = 0.13;       // m a held bottle goes in above its place, then lowers
 constexpr double kReach = 0.55;             // m from the base centre to the object's axis
 constexpr double kLateral = 0.25;           // m the object stands to the hand's side
 constexpr double kGripperWait = 1.0;        // s the fingers take to close or open
@@ -391,8 +392,8 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
         s.enter(Step::insert, t);
         break;
       case Step::insert:
-        hand_to({s.place_W.x, s.place_W.y, s.place_W.z + 0.04}, s.place_approach, Step::lower, true,
-                kLoose);
+        hand_to({s.place_W.x, s.place_W.y, s.place_W.z + (pinch ? 0.04 : kInsertAbove)},
+                s.place_approach, Step::lower, true, kLoose);
         break;
       case Step::lower:
         // Released from a little above if the arm stops short: the object drops that far.

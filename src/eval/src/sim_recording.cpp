@@ -19,6 +19,8 @@ TaskEventKind record_kind(sim::TaskEventKind kind) {
       return TaskEventKind::place;
     case sim::TaskEventKind::task_complete:
       return TaskEventKind::task_complete;
+    case sim::TaskEventKind::knocked_over:
+      break;  // not a logged event (the log format predates it); trials.csv names it
   }
   return TaskEventKind::none;
 }
@@ -83,6 +85,7 @@ void fill_tick_record(const session::SessionTick& tick, const sim::TaskMonitor& 
   for (const sim::TaskEvent& e : monitor.events()) {
     TaskEvent event;
     event.kind = record_kind(e.kind);
+    if (event.kind == TaskEventKind::none) continue;
     event.arm = e.side;
     event.object = e.object < 0 ? kNoObject : static_cast<std::uint8_t>(e.object);
     (void)scene.push(event);

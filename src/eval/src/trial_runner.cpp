@@ -158,6 +158,13 @@ bool TrialLoop::step() {
                     " during " + std::string(activity);
       }
     }
+    // A bottle fallen over: the person sees it fall, and the trial fails there (a tipped
+    // bottle is not put back; before this a knocked-over bottle ended the trial only when
+    // the plan ran out, as "objects not in their targets").
+    if (event.kind == sim::TaskEventKind::knocked_over && s.failure.empty()) {
+      s.failure = "knocked_over:" + s.scene.objects[static_cast<std::size_t>(event.object)].name +
+                  " during " + std::string(s.participant->activity());
+    }
     if (event.kind == sim::TaskEventKind::task_complete && s.complete_at < 0.0) {
       s.complete_at = t;
     }

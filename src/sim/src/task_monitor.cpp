@@ -160,6 +160,12 @@ void TaskMonitor::update(const mjData& data, double t) {
       }
     }
 
+    if (o.body >= 0 && !o.held) {
+      // Column 2 of the row-major rotation is the body's own axis; its z is cos(tilt).
+      const bool tilted = data.xmat[9 * o.body + 8] < std::cos(config_.knock_over_tilt);
+      if (tilted && !o.knocked_over) emit(TaskEventKind::knocked_over, index, o.side, t);
+      o.knocked_over = tilted;
+    }
     const bool resting = !o.held && speed < config_.settle_speed;
     o.resting_for = resting ? o.resting_for + std::max(dt, 0.0) : 0.0;
     // Where it rests untouched is its support height (not while a gripper lifts it slowly).

@@ -7,6 +7,8 @@
 //              `release_time`;
 //  - placed:   an object no gripper holds has been resting (centre speed below
 //              `settle_speed` for `settle_time`) with its centre inside its target region;
+//  - knocked_over: a rigid object no gripper holds has its own axis tilted more than
+//              `knock_over_tilt` from vertical (emitted when that becomes true): it fell;
 //  - task_complete: every object of the scene is placed (emitted when that becomes true).
 // The centre of a rigid object is its bottom centre + h/2 along its own axis; the cloth's is
 // the mean of its particle bodies (its contacts are those of any particle). Construction resolves
@@ -29,6 +31,7 @@ struct TaskMonitorConfig {
   double release_time = 0.05;    // s
   double settle_speed = 0.02;    // m/s
   double settle_time = 0.3;      // s
+  double knock_over_tilt = 1.0;  // rad
 
   template <class V>
   void describe(V& v) {
@@ -41,12 +44,15 @@ struct TaskMonitorConfig {
              "An object rests while its centre moves slower than this.");
     v.number("settle_time", settle_time, "s", 0.0, 5.0,
              "An object is placed after resting this long inside its target region.");
+    v.number("knock_over_tilt", knock_over_tilt, "rad", 0.1, 1.6,
+             "A bottle no gripper holds is knocked over once its axis tilts this far from "
+             "vertical (a standing bottle that tilts past about 0.3 rad falls over).");
   }
 };
 
-enum class TaskEventKind : std::uint8_t { grasped, released, placed, task_complete };
-inline constexpr std::array<const char*, 4> kTaskEventNames{"grasped", "released", "placed",
-                                                            "task_complete"};
+enum class TaskEventKind : std::uint8_t { grasped, released, placed, task_complete, knocked_over };
+inline constexpr std::array<const char*, 5> kTaskEventNames{"grasped", "released", "placed",
+                                                            "task_complete", "knocked_over"};
 
 struct TaskEvent {
   TaskEventKind kind = TaskEventKind::grasped;
@@ -78,6 +84,9 @@ class TaskMonitor {
   [[nodiscard]] bool grasped(std::size_t object) const { return objects_[object].held; }
   [[nodiscard]] core::Side holder(std::size_t object) const { return objects_[object].side; }
   [[nodiscard]] bool placed(std::size_t object) const { return objects_[object].placed; }
+  [[nodiscard]] bool knocked_over(std::size_t object) const {
+    return objects_[object].knocked_over;
+  }
   [[nodiscard]] bool task_complete() const { return complete_; }
 
  private:
@@ -93,6 +102,7 @@ class TaskMonitor {
     bool held = false;
     core::Side side = core::Side::left;
     bool placed = false;
+    bool knocked_over = false;
     bool started = false;  // a previous position exists
   };
 
@@ -108,7 +118,7 @@ class TaskMonitor {
   std::vector<std::int8_t> geom_finger_;
   std::array<Vec3, kMaxObjects> positions_{};
   std::array<std::array<std::uint8_t, 4>, kMaxObjects> touching_{};
-  std::array<TaskEvent, 3 * kMaxObjects + 1> events_{};
+  std::array<TaskEvent, 4 * kMaxObjects + 1> events_{};
   std::size_t event_count_ = 0;
   double last_time_ = 0.0;
   bool complete_ = false;
