@@ -55,6 +55,8 @@ constexpr double kPadReach = 0.05;          // m the object's axis lies beyond t
 constexpr double kApproachDistance = 0.12;  // m in front of the grasp pose
 constexpr double kReleaseLift = 0.10;       // m the open hand rises off the object
 constexpr double kWithdraw = 0.15;          // m the open hand backs out before homing
+constexpr int kUprightTries = 3;            // re-aims of the upright turn before it is left out
+constexpr double kUprightTolerance = 0.1;   // rad a held bottle may lean when set down
 constexpr double kInsertAbove = 0.13;       // m a held bottle goes in above its place, then lowers
 constexpr double kReach = 0.55;             // m from the base centre to the object's axis
 constexpr double kLateral = 0.25;           // m the object stands to the hand's side
@@ -121,6 +123,7 @@ struct SimulatedParticipant::State {
     corrections = 0;
     waypoint_set = false;
     place_planned = false;
+    upright_dropped = false;
   }
 
   std::vector<ObjectTask> plan;
@@ -144,6 +147,9 @@ struct SimulatedParticipant::State {
   bool place_planned = false;  // stow: the place and its stand are chosen
   bool started = false;
   core::Side side = core::Side::right;
+  Eigen::Matrix3d upright_B = Eigen::Matrix3d::Identity();
+  bool upright_dropped =
+      false;  // lower: the upright turn was out of reach  // lower: turn setting the bottle upright
   core::Vec3 grasp_W{};   // grasp frame at the grasp, W
   core::Vec3 approach{};  // unit, horizontal: the robot's heading at the grasp
   core::Vec3 place_W{};   // grasp frame at the release, W
@@ -211,6 +217,8 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
       R.col(1) = Eigen::Vector3d(m * c, m * sn, 0.0);
       R.col(2) = Eigen::Vector3d(m * sn, -m * c, 0.0);
     }
+    // Setting a tilted bottle down, the hand turns by what sets the bottle upright.
+    if (s.step == Step::lower) R = s.upright_B * R;
     return core::Pose{core::to_vec3(p), core::to_quat(Eigen::Quaterniond(R))};
   };
   // Where the grasp frame goes for the grasp: beside a bottle's axis at grasp height, or
@@ -396,6 +404,31 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
                 s.place_approach, Step::lower, true, kLoose);
         break;
       case Step::lower:
+        if (s.waypoint_set && s.corrections >= kUprightTries && !s.upright_B.isIdentity()) {
+          // The arm cannot turn the hand that far here: set the bottle down as it leans.
+          s.upright_B.setIdentity();
+          s.upright_dropped = true;
+          s.corrections = 0;
+          s.waypoint_set = false;
+        }
+        if (!s.waypoint_set && !s.upright_dropped) {
+          // The person sees the held bottle lean (it pivoted in the grasp on the way) and
+          // sets it down upright: the turn taking its axis to vertical, in B.
+          s.upright_B.setIdentity();
+          const std::size_t i = task.index;
+          if (!pinch && i < view.object_axes.size()) {
+            const sim::Vec3& a = view.object_axes[i];
+            const Eigen::Vector3d axis(a[0], a[1], a[2]);
+            if (std::acos(std::clamp(axis.z(), -1.0, 1.0)) > kUprightTolerance) {
+              const Eigen::Matrix3d yaw =
+                  Eigen::AngleAxisd(base.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+              s.upright_B = yaw.transpose() *
+                            Eigen::Quaterniond::FromTwoVectors(axis, Eigen::Vector3d::UnitZ())
+                                .toRotationMatrix() *
+                            yaw;
+            }
+          }
+        }
         // Released from a little above if the arm stops short: the object drops that far.
         hand_to(s.place_W, s.place_approach, Step::open, true, 0.03);
         break;

@@ -134,6 +134,7 @@ bool TrialLoop::step() {
   view.t = s.session->time();
   view.robot = s.session->observe();
   view.object_centres = s.monitor->object_positions();
+  view.object_axes = s.monitor->object_axes();
   view.placed = s.placed;
   view.safety = s.tick != nullptr && s.tick->safety_applied ? &s.tick->safety : nullptr;
   const ParticipantAction& action = s.participant->act(view);
@@ -159,8 +160,8 @@ bool TrialLoop::step() {
       }
     }
     // A bottle fallen over: the person sees it fall, and the trial fails there (a tipped
-    // bottle is not put back; before this a knocked-over bottle ended the trial only when
-    // the plan ran out, as "objects not in their targets").
+    // bottle is not set upright again). Without this, one lying inside its target would
+    // count as placed.
     if (event.kind == sim::TaskEventKind::knocked_over && s.failure.empty()) {
       s.failure = "knocked_over:" + s.scene.objects[static_cast<std::size_t>(event.object)].name +
                   " during " + std::string(s.participant->activity());

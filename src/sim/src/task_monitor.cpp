@@ -136,6 +136,11 @@ void TaskMonitor::update(const mjData& data, double t) {
       speed = std::sqrt(d2) / dt;
     }
     positions_[i] = c;
+    axes_[i] = {0.0, 0.0, 1.0};
+    if (o.body >= 0) {
+      const mjtNum* R = data.xmat + 9 * o.body;  // row-major: column 2 is the body's z axis
+      axes_[i] = {R[2], R[5], R[8]};
+    }
     o.started = true;
     const auto& touch = touching_[i];
     const bool pinched[2] = {touch[0] != 0 && touch[1] != 0, touch[2] != 0 && touch[3] != 0};

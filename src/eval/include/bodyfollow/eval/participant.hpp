@@ -31,6 +31,7 @@ struct ParticipantView {
   double t = 0.0;
   core::RobotState robot;
   std::span<const sim::Vec3> object_centres;   // task monitor, indexed as the scene's objects
+  std::span<const sim::Vec3> object_axes;      // each object's own axis, W (empty: upright)
   std::span<const std::uint8_t> placed;        // per scene object: 1 once placed
   const core::SafetyReport* safety = nullptr;  // the last tick's (nullptr before the first)
 };

@@ -81,6 +81,10 @@ class TaskMonitor {
   [[nodiscard]] std::span<const Vec3> object_positions() const {
     return {positions_.data(), objects_.size()};
   }
+  // World direction of each object's own axis (unit; the cloth: straight up) at the last update.
+  [[nodiscard]] std::span<const Vec3> object_axes() const {
+    return {axes_.data(), objects_.size()};
+  }
   [[nodiscard]] bool grasped(std::size_t object) const { return objects_[object].held; }
   [[nodiscard]] core::Side holder(std::size_t object) const { return objects_[object].side; }
   [[nodiscard]] bool placed(std::size_t object) const { return objects_[object].placed; }
@@ -117,6 +121,7 @@ class TaskMonitor {
   std::vector<std::int8_t> geom_object_;
   std::vector<std::int8_t> geom_finger_;
   std::array<Vec3, kMaxObjects> positions_{};
+  std::array<Vec3, kMaxObjects> axes_{};
   std::array<std::array<std::uint8_t, 4>, kMaxObjects> touching_{};
   std::array<TaskEvent, 4 * kMaxObjects + 1> events_{};
   std::size_t event_count_ = 0;
