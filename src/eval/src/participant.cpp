@@ -84,6 +84,18 @@ constexpr double kPinchLateral = 0.15;  // m the cloth lies to the hand's side a
 constexpr int kMaxCorrections = 8;      // re-aims of one waypoint before moving the body
 constexpr int kMaxBodyRetries = 3;      // body re-positionings for one waypoint
 
+// The turn of the hand, in B, that takes an object's axis (W) to vertical; none if it leans
+// less than kUprightTolerance.
+Eigen::Matrix3d upright_turn_B(const sim::Vec3& axis_W, double base_yaw) {
+  const Eigen::Vector3d axis(axis_W[0], axis_W[1], axis_W[2]);
+  if (!(axis.z() < std::cos(kUprightTolerance))) return Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d yaw =
+      Eigen::AngleAxisd(base_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return yaw.transpose() *
+         Eigen::Quaterniond::FromTwoVectors(axis, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+         yaw;
+}
+
 Eigen::Vector3d to_base(const core::BaseOdometry& base, const core::Vec3& p_W) {
   const Eigen::Vector3d d(p_W.x - base.x, p_W.y - base.y, p_W.z);
   return Eigen::AngleAxisd(-base.yaw, Eigen::Vector3d::UnitZ()) * d;
@@ -147,9 +159,10 @@ struct SimulatedParticipant::State {
   bool place_planned = false;  // stow: the place and its stand are chosen
   bool started = false;
   core::Side side = core::Side::right;
+  // Lower: the turn of the hand (B) that sets the held bottle upright, and whether it was left
+  // out as out of the arm's reach.
   Eigen::Matrix3d upright_B = Eigen::Matrix3d::Identity();
-  bool upright_dropped =
-      false;  // lower: the upright turn was out of reach  // lower: turn setting the bottle upright
+  bool upright_dropped = false;
   core::Vec3 grasp_W{};   // grasp frame at the grasp, W
   core::Vec3 approach{};  // unit, horizontal: the robot's heading at the grasp
   core::Vec3 place_W{};   // grasp frame at the release, W
@@ -413,21 +426,10 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
         }
         if (!s.waypoint_set && !s.upright_dropped) {
           // The person sees the held bottle lean (it pivoted in the grasp on the way) and
-          // sets it down upright: the turn taking its axis to vertical, in B.
-          s.upright_B.setIdentity();
-          const std::size_t i = task.index;
-          if (!pinch && i < view.object_axes.size()) {
-            const sim::Vec3& a = view.object_axes[i];
-            const Eigen::Vector3d axis(a[0], a[1], a[2]);
-            if (std::acos(std::clamp(axis.z(), -1.0, 1.0)) > kUprightTolerance) {
-              const Eigen::Matrix3d yaw =
-                  Eigen::AngleAxisd(base.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-              s.upright_B = yaw.transpose() *
-                            Eigen::Quaterniond::FromTwoVectors(axis, Eigen::Vector3d::UnitZ())
-                                .toRotationMatrix() *
-                            yaw;
-            }
-          }
+          // sets it down upright.
+          const bool seen = !pinch && task.index < view.object_axes.size();
+          s.upright_B = seen ? upright_turn_B(view.object_axes[task.index], base.yaw)
+                             : Eigen::Matrix3d::Identity();
         }
         // Released from a little above if the arm stops short: the object drops that far.
         hand_to(s.place_W, s.place_approach, Step::open, true, 0.03);

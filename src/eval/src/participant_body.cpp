@@ -27,7 +27,7 @@ constexpr double kClearOfFurniture = 0.25;
 constexpr double kPullIn = 0.15;  // m: at most this far in at a time (a held object swings)
 // m higher a push goes after an elbow alert ended the last one, and per refused forward push.
 constexpr double kRaiseAfterBlock = 0.07;
-constexpr int kMaxRefusedDrives = 3;
+constexpr int kMaxRefusals = 3;  // per body move: refused drives, refused turns, blocked pushes
 constexpr double kRefusedShare = 0.1;  // of the asked velocity: below it the base is held
 constexpr double kHalfLength = 0.3585, kHalfWidth = 0.2485;  // safety.base footprint
 // m from the base centre to any furniture for a turn at a useful speed: the corners (0.44 m)
@@ -324,7 +324,7 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
         // tries as a refused drive gets, stand here (the task plan takes over).
         ++blocked_pushes_;
         end_push(t, robot, hand, rest_B_);
-        if (blocked_pushes_ > kMaxRefusedDrives) stand_here();
+        if (blocked_pushes_ > kMaxRefusals) stand_here();
         return;
       }
       if (drive_refused(t)) {
@@ -530,7 +530,7 @@ void ParticipantBody::clear_hand_of_furniture(double t, const core::RobotState& 
                                               ParticipantHand& hand) {
   const bool pushing = motion_ == Motion::push;
   count_refusal(t, refused_drives_);
-  if (refused_drives_ > kMaxRefusedDrives) {
+  if (refused_drives_ > kMaxRefusals) {
     // The robot will not go nearer with the hand where it can be: stand here; the task plan
     // reaches from here or moves the body again. A pushing hand comes back to where it was.
     stand_here();
@@ -549,8 +549,7 @@ void ParticipantBody::clear_hand_of_furniture(double t, const core::RobotState& 
 void ParticipantBody::step_into_room(double t, const core::RobotState& robot,
                                      const std::array<double, 3>& goal) {
   count_refusal(t, refused_turns_);
-  const auto room =
-      refused_turns_ > kMaxRefusedDrives ? std::nullopt : open_spot(robot.odometry, goal);
+  const auto room = refused_turns_ > kMaxRefusals ? std::nullopt : open_spot(robot.odometry, goal);
   if (room) {
     detour_ = room;
     return;

@@ -166,8 +166,7 @@ void TaskMonitor::update(const mjData& data, double t) {
     }
 
     if (o.body >= 0 && !o.held) {
-      // Column 2 of the row-major rotation is the body's own axis; its z is cos(tilt).
-      const bool tilted = data.xmat[9 * o.body + 8] < std::cos(config_.knock_over_tilt);
+      const bool tilted = axes_[i][2] < std::cos(config_.knock_over_tilt);  // z = cos(tilt)
       if (tilted && !o.knocked_over) emit(TaskEventKind::knocked_over, index, o.side, t);
       o.knocked_over = tilted;
     }

@@ -89,7 +89,7 @@ class ParticipantBody {
   void count_refusal(double t, int& refusals);
   void clear_hand_of_furniture(double t, const core::RobotState& robot, ParticipantHand& hand);
   // A turn the safety layer refused: step to a roomier spot nearby and turn there, or, after
-  // kMaxRefusedDrives refusals or with nowhere roomier, stand here.
+  // kMaxRefusals refusals or with nowhere roomier, stand here.
   void step_into_room(double t, const core::RobotState& robot, const std::array<double, 3>& goal);
   // Give up this body move where the robot is; the task plan reaches from here or moves the
   // body again.
@@ -113,7 +113,7 @@ class ParticipantBody {
   // The safety layer refuses the base direction being driven (a hand beside furniture; the
   // display shows the wrist red and the robot does not move): since when (< 0: not now), and
   // how often this body move: drives (a refused forward push also raises the hand) and turns
-  // are counted apart, each up to kMaxRefusedDrives.
+  // are counted apart, each up to kMaxRefusals.
   double refused_since_ = -1.0;
   int refused_drives_ = 0;
   int refused_turns_ = 0;
