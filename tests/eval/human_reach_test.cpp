@@ -33,6 +33,40 @@ TEST(HumanReach, ReachesToleranceForAlmostEveryParticipantAndTrial) {
   EXPECT_GE(corrected, total * 9 / 10);
 }
 
+// A long approach between open fingers that leave a 26 mm gap around a bottle: 0.3 m straight
+// ahead, where the primary sub-movement's usual spread (about 18 mm SD) would not fit the gap.
+// Across the corridor it must (4.133 SD <= 26 mm); along it the spread stays the usual one;
+// the movement is slower.
+TEST(HumanReach, ACorridorNarrowsTheSpreadAcrossItOnly) {
+  const core::Vec3 start{0.0, 0.0, 0.0}, target{0.3, 0.0, 0.0};
+  const Corridor corridor{{0.0, 1.0, 0.0}, 0.026};
+  double across = 0.0, along = 0.0, free_across = 0.0;
+  double free_time = 0.0, steered_time = 0.0;
+  const int n = 2000;
+  for (int seed = 0; seed < n; ++seed) {
+    const ParticipantProfile p = sample_participant_profile(static_cast<std::uint64_t>(seed));
+    HumanRandom a(static_cast<std::uint64_t>(seed)), b(static_cast<std::uint64_t>(seed));
+    const ReachPlan free = plan_reach(p, start, target, 0.008, 0.0, a);
+    const ReachPlan steered = plan_reach(p, start, target, 0.008, 0.0, b, corridor);
+    const core::Vec3 e = steered.submovements[0].end;
+    across += e.y * e.y;
+    const double aimed = 0.3 * (1.0 - p.primary_undershoot_rel);
+    along += (e.x - aimed) * (e.x - aimed);
+    free_across += free.submovements[0].end.y * free.submovements[0].end.y;
+    free_time += free.submovements[0].duration;
+    steered_time += steered.submovements[0].duration;
+  }
+  const double sd_across = std::sqrt(across / n), sd_along = std::sqrt(along / n);
+  const double sd_free = std::sqrt(free_across / n);
+  std::cout << "primary SD across " << sd_across << " m (free " << sd_free << "), along "
+            << sd_along << " m; mean duration " << steered_time / n << " s (free " << free_time / n
+            << ")\n";
+  EXPECT_LE(4.133 * sd_across, 0.026 * 1.05);
+  EXPECT_GT(sd_free, 1.5 * sd_across);  // without it the spread would not fit
+  EXPECT_GT(sd_along, 1.5 * sd_across);
+  EXPECT_GT(steered_time, free_time);
+}
+
 TEST(HumanReach, LooseToleranceNeedsNoCorrection) {
   const ParticipantProfile p;
   HumanRandom rng(5);

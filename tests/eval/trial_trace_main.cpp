@@ -5,11 +5,16 @@
 // layer and the IK did.
 //   trial_trace <task> <interface> <seed> [period_s [participant_seed]]
 //   e.g. trial_trace organizing coupled 3
+// BODYFOLLOW_TRACE_CONTACTS=1 also prints the object's contacts during the grasp step.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Geometry>
 
 #include "bodyfollow/eval/participant_profile.hpp"
 #include "bodyfollow/eval/study_protocol.hpp"
@@ -38,6 +43,43 @@ std::string base_filter(const bodyfollow::core::SafetyReport& safety) {
   return out;
 }
 
+// With BODYFOLLOW_TRACE_CONTACTS set, during the grasp step: every contact of the object with
+// something other than what it stands on, with the measured grasp frame (W position, B x and
+// y axes) and the two finger joints: where an open finger meets the bottle, and why.
+void print_grasp_contacts(bodyfollow::eval::TrialLoop& loop, double t) {
+  using namespace bodyfollow;
+  const mjModel& m = loop.robot().model();
+  const mjData& d = loop.robot().data();
+  const auto& plan = loop.participant().plan();
+  const std::size_t i = std::min(loop.participant().current(), plan.size() - 1);
+  const int body = mj_name2id(&m, mjOBJ_BODY, plan[i].object.c_str());
+  const core::Side side = loop.participant().hand();
+  const std::string gripper = side == core::Side::left ? "gripper_left_" : "gripper_right_";
+  const auto finger = [&](const char* which) {
+    const int j = mj_name2id(&m, mjOBJ_JOINT, (gripper + which + "_finger_joint").c_str());
+    return j >= 0 ? d.qpos[m.jnt_qposadr[j]] : std::nan("");
+  };
+  const session::SessionTick& tick = loop.last_tick();
+  const core::Pose& ee = tick.robot.arms[core::index(side)].X_B_EE;
+  const Eigen::Matrix3d R = Eigen::Quaterniond(ee.q.w, ee.q.x, ee.q.y, ee.q.z).toRotationMatrix();
+  const core::BaseOdometry& o = tick.robot.odometry;
+  const double c = std::cos(o.yaw), s = std::sin(o.yaw);
+  for (int k = 0; k < d.ncon; ++k) {
+    const mjContact& con = d.contact[k];
+    const int b1 = m.geom_bodyid[con.geom1], b2 = m.geom_bodyid[con.geom2];
+    if (b1 != body && b2 != body) continue;
+    const int other = m.geom_bodyid[b1 == body ? con.geom2 : con.geom1];
+    if (other == 0) continue;  // the furniture (world body) it stands on
+    const char* name = mj_id2name(&m, mjOBJ_BODY, other);
+    std::printf(
+        "  contact %6.2f %s at %.3f %.3f %.3f dist %.4f | fingers %.4f %.4f | grasp frame W %.3f "
+        "%.3f %.3f x_B %.3f %.3f %.3f y_B %.3f %.3f %.3f\n",
+        t, name ? name : "?", con.pos[0], con.pos[1], con.pos[2], con.dist, finger("right"),
+        finger("left"), o.x + c * ee.p.x - s * ee.p.y, o.y + s * ee.p.x + c * ee.p.y, ee.p.z,
+        R(0, 0), R(1, 0), R(2, 0), R(0, 1), R(1, 1), R(2, 1));
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -62,6 +104,7 @@ int main(int argc, char** argv) {
   spec.log_path = std::filesystem::temp_directory_path() / "trial_trace.bflog";
   std::filesystem::remove(spec.log_path);
   eval::TrialLoop loop(spec);
+  const bool contacts = std::getenv("BODYFOLLOW_TRACE_CONTACTS") != nullptr;
   std::string last_activity;
   double next_print = 0.0;
   std::printf(
@@ -72,6 +115,7 @@ int main(int argc, char** argv) {
     const double t = loop.elapsed();
     const std::string activity = std::string(loop.participant().activity()) + "/" +
                                  std::string(loop.participant().body_motion());
+    if (contacts && activity.rfind("grasp/", 0) == 0) print_grasp_contacts(loop, t);
     if (t + 1e-9 < next_print && activity == last_activity) continue;
     next_print = t + period;
     last_activity = activity;

@@ -30,6 +30,7 @@ enum class Step : std::uint8_t {
   go_to_object,
   ready,
   pre_grasp,
+  line_up,
   grasp,
   close,
   lift,
@@ -44,25 +45,33 @@ enum class Step : std::uint8_t {
   home,
   next,
 };
-constexpr std::array<std::string_view, 18> kStepNames{
-    "look",  "activate", "go_to_object", "ready",    "pre_grasp",    "grasp",
-    "close", "lift",     "pull_back",    "stow",     "go_to_target", "insert",
-    "lower", "open",     "back_off",     "withdraw", "home",         "next"};
+constexpr std::array<std::string_view, 19> kStepNames{
+    "look",  "activate", "go_to_object", "ready", "pre_grasp",    "line_up", "grasp",
+    "close", "lift",     "pull_back",    "stow",  "go_to_target", "insert",  "lower",
+    "open",  "back_off", "withdraw",     "home",  "next"};
 
 // Plan geometry (where a person puts the hand relative to the object), not human parameters.
 constexpr double kGraspHeight = 0.10;       // m above the object's bottom
 constexpr double kPadReach = 0.05;          // m the object's axis lies beyond the grasp frame
 constexpr double kApproachDistance = 0.12;  // m in front of the grasp pose
-constexpr double kReleaseLift = 0.10;       // m the open hand rises off the object
-constexpr double kWithdraw = 0.15;          // m the open hand backs out before homing
-constexpr int kUprightTries = 3;            // re-aims of the upright turn before it is left out
-constexpr double kUprightTolerance = 0.1;   // rad a held bottle may lean when set down
-constexpr double kInsertAbove = 0.13;       // m a held bottle goes in above its place, then lowers
-constexpr double kReach = 0.55;             // m from the base centre to the object's axis
-constexpr double kLateral = 0.25;           // m the object stands to the hand's side
-constexpr double kGripperWait = 1.0;        // s the fingers take to close or open
-constexpr double kHomeWait = 3.0;           // s the arm takes to go home
-constexpr double kArrive = 0.02;            // m: a waypoint is reached
+// m: lined up in front of a bottle, the hand is this close to the approach line: the open
+// fingers (0.09 m apart) pass a bottle 0.064-0.072 m wide with 9-13 mm to spare on each side.
+constexpr double kLineUpLateral = 0.008;
+// m/s: the mean speed of the last reach in to the grasp, half the usual pace; at the usual
+// pace the arm lagged 4-5 cm behind the hand there and its joint-limited catch-up swung the
+// fingertips 2 cm sideways into the bottle.
+constexpr double kGraspPace = 0.075;
+constexpr double kFingerOpening = 0.09;    // m between the open fingers (tiago_facts: 2 x 0.045)
+constexpr double kReleaseLift = 0.10;      // m the open hand rises off the object
+constexpr double kWithdraw = 0.15;         // m the open hand backs out before homing
+constexpr int kUprightTries = 3;           // re-aims of the upright turn before it is left out
+constexpr double kUprightTolerance = 0.1;  // rad a held bottle may lean when set down
+constexpr double kInsertAbove = 0.13;      // m a held bottle goes in above its place, then lowers
+constexpr double kReach = 0.55;            // m from the base centre to the object's axis
+constexpr double kLateral = 0.25;          // m the object stands to the hand's side
+constexpr double kGripperWait = 1.0;       // s the fingers take to close or open
+constexpr double kHomeWait = 3.0;          // s the arm takes to go home
+constexpr double kArrive = 0.02;           // m: a waypoint is reached
 // m: a waypoint where precision does not matter (lifted, pulled back, held, above the place,
 // backing off) is left from this close once two corrections have not got nearer; the
 // tracking IK can stop a centimetre or two short near the arm's limits.
@@ -83,6 +92,20 @@ constexpr double kPinchRelease = 0.28;  // m the pinched edge is let go above th
 constexpr double kPinchLateral = 0.15;  // m the cloth lies to the hand's side at the stand
 constexpr int kMaxCorrections = 8;      // re-aims of one waypoint before moving the body
 constexpr int kMaxBodyRetries = 3;      // body re-positionings for one waypoint
+
+// How the hand takes one waypoint (hand_to).
+struct Aim {
+  bool best_effort = false;  // after two corrections, go on from within `loose` of it
+  double loose = 1.0;        // m
+  double arrive = kArrive;   // m: reached
+  double vertical = 1.0;     // m: reached only this close in height too
+  double lateral = 1.0;      // m: ... and this close across the approach, horizontally
+  double pace = ParticipantHand::kRobotPace;  // m/s: the reach's mean speed at most
+  double corridor = 0.0;  // m: the width the hand keeps to across the approach (0: none)
+  // A turn (in B) of the hand's plan orientation: setting a leaning bottle down upright, or
+  // keeping the gripper as it actually points while lining it up with the bottle.
+  Eigen::Matrix3d turn_B = Eigen::Matrix3d::Identity();
+};
 
 // The turn of the hand, in B, that takes an object's axis (W) to vertical; none if it leans
 // less than kUprightTolerance.
@@ -163,9 +186,13 @@ struct SimulatedParticipant::State {
   // out as out of the arm's reach.
   Eigen::Matrix3d upright_B = Eigen::Matrix3d::Identity();
   bool upright_dropped = false;
-  core::Vec3 grasp_W{};   // grasp frame at the grasp, W
-  core::Vec3 approach{};  // unit, horizontal: the robot's heading at the grasp
-  core::Vec3 place_W{};   // grasp frame at the release, W
+  // Line-up and grasp: the turn from the planned grasp orientation to where the gripper
+  // actually pointed at the pre-grasp (B).
+  Eigen::Matrix3d line_up_B = Eigen::Matrix3d::Identity();
+  core::Vec3 grasp_W{};    // grasp frame at the grasp, W
+  core::Vec3 line_up_W{};  // grasp frame lined up in front of the bottle, W
+  core::Vec3 approach{};   // unit, horizontal: the robot's heading at the grasp
+  core::Vec3 place_W{};    // grasp frame at the release, W
   core::Vec3 place_approach{};
   std::array<double, 3> stand{};
   std::string failure;
@@ -216,7 +243,8 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
   // against 16 of 24: the cloth fell beside the table more often.)
   const bool pinch = task.kind == sim::ObjectKind::cloth;
   const bool pointing_down = pinch && s.step <= Step::pull_back;
-  const auto goal_B = [&](const core::Vec3& p_W, const core::Vec3& a_W) {
+  const auto goal_B = [&](const core::Vec3& p_W, const core::Vec3& a_W,
+                          const Eigen::Matrix3d& turn_B) {
     const Eigen::Vector3d p = to_base(base, p_W);
     const double yaw = std::atan2(a_W.y, a_W.x) - base.yaw;
     Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -230,8 +258,7 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
       R.col(1) = Eigen::Vector3d(m * c, m * sn, 0.0);
       R.col(2) = Eigen::Vector3d(m * sn, -m * c, 0.0);
     }
-    // Setting a tilted bottle down, the hand turns by what sets the bottle upright.
-    if (s.step == Step::lower) R = s.upright_B * R;
+    R = turn_B * R;
     return core::Pose{core::to_vec3(p), core::to_quat(Eigen::Quaterniond(R))};
   };
   // Where the grasp frame goes for the grasp: beside a bottle's axis at grasp height, or
@@ -254,28 +281,32 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
   };
 
   // A waypoint of the hand: reached, or re-aimed, or (unreachable from here) the body moves.
-  // best_effort: after two corrections, go on from within `loose` of the waypoint.
   const auto hand_to = [&](const core::Vec3& p_W, const core::Vec3& a_W, Step next,
-                           bool best_effort = false, double loose = 1.0, double arrive = kArrive,
-                           double vertical = 1.0) {
-    const core::Pose goal = goal_B(p_W, a_W);
+                           const Aim& aim = {}) {
+    const core::Pose goal = goal_B(p_W, a_W, aim.turn_B);
+    // Horizontal and across the approach, in B.
+    const Eigen::Vector3d across = (Eigen::AngleAxisd(-base.yaw, Eigen::Vector3d::UnitZ()) *
+                                    Eigen::Vector3d(-a_W.y, a_W.x, 0.0))
+                                       .normalized();
+    const Corridor corridor{core::to_vec3(across), aim.corridor};
     if (!s.waypoint_set) {
-      s.hand.reach(goal, t, robot);
+      s.hand.reach(goal, t, robot, aim.pace, corridor);
       s.waypoint_set = true;
     }
     if (!s.hand.settled(t)) return;
     const Eigen::Vector3d miss =
         core::to_eigen(goal.p) - core::to_eigen(robot.arms[core::index(s.side)].X_B_EE.p);
     const double error = miss.norm();
-    if (error <= arrive && std::abs(miss.z()) <= vertical) {
+    const double sideways = std::abs(miss.dot(across));
+    if (error <= aim.arrive && std::abs(miss.z()) <= aim.vertical && sideways <= aim.lateral) {
       s.body_retries = 0;
       s.enter(next, t);
       s.ready_at = t + sample_simple_reaction_s(s.profile, s.rng);
-    } else if (best_effort && s.corrections >= 2 && error <= loose) {
+    } else if (aim.best_effort && s.corrections >= 2 && error <= aim.loose) {
       s.enter(next, t);  // close enough to go on from
     } else if (s.corrections < kMaxCorrections) {
       ++s.corrections;
-      s.hand.reach(goal, t + s.profile.correction_latency_s, robot);
+      s.hand.reach(goal, t + s.profile.correction_latency_s, robot, aim.pace, corridor);
     } else if (s.body_retries < kMaxBodyRetries) {
       // Out of reach from here: step the body toward the waypoint, then aim again.
       ++s.body_retries;
@@ -330,7 +361,7 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
         hand_to({base.x + 0.36 * s.approach.x - lateral * s.approach.y,
                  base.y + 0.36 * s.approach.y + lateral * s.approach.x,
                  s.grasp_W.z + (pinch ? kPinchAbove : 0.0)},
-                s.approach, Step::pre_grasp, true);
+                s.approach, Step::pre_grasp, {.best_effort = true});
         break;
       }
       case Step::pre_grasp:
@@ -340,17 +371,42 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
         } else {  // in front of the object
           hand_to({s.grasp_W.x - kApproachDistance * s.approach.x,
                    s.grasp_W.y - kApproachDistance * s.approach.y, s.grasp_W.z},
-                  s.approach, Step::grasp);
+                  s.approach, Step::line_up);
         }
         break;
+      case Step::line_up: {
+        // The person sees where the open gripper actually points (the arm may not take the
+        // hand's orientation exactly) and lines it up with the bottle: the hand keeps the
+        // gripper as it is, and the grasp is approached along its pointing axis.
+        if (!s.waypoint_set) {
+          const core::Pose& ee = robot.arms[core::index(s.side)].X_B_EE;
+          const Eigen::Matrix3d actual_B = core::to_eigen(ee.q).toRotationMatrix();
+          const core::Pose planned = goal_B(s.grasp_W, s.approach, Eigen::Matrix3d::Identity());
+          s.line_up_B = actual_B * core::to_eigen(planned.q).toRotationMatrix().transpose();
+          const Eigen::Vector3d x_W =
+              Eigen::AngleAxisd(base.yaw, Eigen::Vector3d::UnitZ()) * actual_B.col(0);
+          const Eigen::Vector3d axis(object.x, object.y, object.z + kGraspHeight);
+          s.grasp_W = core::to_vec3(axis - kPadReach * x_W);
+          s.line_up_W = core::to_vec3(axis - (kPadReach + kApproachDistance) * x_W);
+        }
+        hand_to(s.line_up_W, s.approach, Step::grasp,
+                {.lateral = kLineUpLateral, .turn_B = s.line_up_B});
+        break;
+      }
       case Step::grasp:
         // Aimed where the object stood at the pre-grasp: a person does not chase an object
         // the fingers nudge; they close the hand around it. A pinch needs the pads down on
         // the table: re-aimed until they are.
         if (pinch) {
-          hand_to(s.grasp_W, s.approach, Step::close, false, 1.0, kPinchArrive, kPinchDown);
+          hand_to(s.grasp_W, s.approach, Step::close,
+                  {.arrive = kPinchArrive, .vertical = kPinchDown});
         } else {
-          hand_to(s.grasp_W, s.approach, Step::close, true);
+          // Between the open fingers: the gap they leave on either side of the object.
+          hand_to(s.grasp_W, s.approach, Step::close,
+                  {.best_effort = true,
+                   .pace = kGraspPace,
+                   .corridor = kFingerOpening - 2.0 * sim::object_shape(task.kind).radius,
+                   .turn_B = s.line_up_B});
         }
         break;
       case Step::close:
@@ -363,15 +419,15 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
         }
         break;
       case Step::lift:
-        hand_to({s.grasp_W.x, s.grasp_W.y, s.grasp_W.z + lift}, s.approach, Step::pull_back, true,
-                kLoose);
+        hand_to({s.grasp_W.x, s.grasp_W.y, s.grasp_W.z + lift}, s.approach, Step::pull_back,
+                {.best_effort = true, .loose = kLoose});
         break;
       case Step::pull_back:
         // From under a board: until the fingertips are clear of its front edge; the cloth:
         // off the table, so that it hangs clear of everything when the base turns.
         hand_to({s.grasp_W.x - pull * s.approach.x, s.grasp_W.y - pull * s.approach.y,
                  s.grasp_W.z + lift},
-                s.approach, Step::stow, true, kLoose);
+                s.approach, Step::stow, {.best_effort = true, .loose = kLoose});
         break;
       case Step::stow: {
         // Plan the place from here, then hold the object close and high enough to pass over
@@ -405,7 +461,8 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
         const Eigen::Vector3d W = Eigen::Vector3d(base.x, base.y, 0.0) +
                                   Eigen::AngleAxisd(base.yaw, Eigen::Vector3d::UnitZ()) * held;
         // Held, not placed: a few centimetres off is enough.
-        hand_to(core::to_vec3(W), s.approach, Step::go_to_target, true, kLoose);
+        hand_to(core::to_vec3(W), s.approach, Step::go_to_target,
+                {.best_effort = true, .loose = kLoose});
         if (s.step == Step::go_to_target) start_body(s.stand);
         break;
       }
@@ -414,7 +471,7 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
         break;
       case Step::insert:
         hand_to({s.place_W.x, s.place_W.y, s.place_W.z + (pinch ? 0.04 : kInsertAbove)},
-                s.place_approach, Step::lower, true, kLoose);
+                s.place_approach, Step::lower, {.best_effort = true, .loose = kLoose});
         break;
       case Step::lower:
         if (s.waypoint_set && s.corrections >= kUprightTries && !s.upright_B.isIdentity()) {
@@ -432,16 +489,17 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
                              : Eigen::Matrix3d::Identity();
         }
         // Released from a little above if the arm stops short: the object drops that far.
-        hand_to(s.place_W, s.place_approach, Step::open, true, 0.03);
+        hand_to(s.place_W, s.place_approach, Step::open,
+                {.best_effort = true, .loose = 0.03, .turn_B = s.upright_B});
         break;
       case Step::back_off:
         hand_to({s.place_W.x, s.place_W.y, s.place_W.z + kReleaseLift}, s.place_approach,
-                Step::withdraw, true, kLoose);
+                Step::withdraw, {.best_effort = true, .loose = kLoose});
         break;
       case Step::withdraw:
         hand_to({s.place_W.x - kWithdraw * s.place_approach.x,
                  s.place_W.y - kWithdraw * s.place_approach.y, s.place_W.z + kReleaseLift},
-                s.place_approach, Step::home, true, kLoose);
+                s.place_approach, Step::home, {.best_effort = true, .loose = kLoose});
         break;
       case Step::home:
         if (!s.waypoint_set) {

@@ -26,7 +26,8 @@ core::Pose ParticipantHand::controller_for(const core::Pose& goal_B,
   return {core::to_vec3(core::to_eigen(latch_C_.p) + dp), core::to_quat(q.normalized())};
 }
 
-void ParticipantHand::reach(const core::Pose& goal_B, double t, const core::RobotState& robot) {
+void ParticipantHand::reach(const core::Pose& goal_B, double t, const core::RobotState& robot,
+                            double pace, const Corridor& corridor) {
   const core::Pose goal = controller_for(goal_B, robot);
   // Past the person's comfortable travel from the clutch point: bring the hand back and grip
   // again first (unless it is already back there: then they stretch).
@@ -35,18 +36,20 @@ void ParticipantHand::reach(const core::Pose& goal_B, double t, const core::Robo
     reclutch_ = plan_reclutch(profile_, pose_.p, kRest, t, rng_);
     reclutch_grip_was_ = false;
     pending_ = goal_B;
+    pending_pace_ = pace;
+    pending_corridor_ = corridor;
     reach_.reset();
     return;
   }
-  plan(goal, t);
+  plan(goal, t, pace, corridor);
 }
 
-void ParticipantHand::plan(const core::Pose& goal_C, double t) {
-  reach_ = plan_pose_reach(profile_, pose_, goal_C, kReachTolerance, t, rng_);
+void ParticipantHand::plan(const core::Pose& goal_C, double t, double pace,
+                           const Corridor& corridor) {
+  reach_ = plan_pose_reach(profile_, pose_, goal_C, kReachTolerance, t, rng_, corridor);
   const double distance = (core::to_eigen(goal_C.p) - core::to_eigen(pose_.p)).norm();
   const double duration = reach_->end_time() - t;
-  reach_stretch_ =
-      duration > 1e-6 ? std::max(1.0, distance / ParticipantHand::kRobotPace / duration) : 1.0;
+  reach_stretch_ = duration > 1e-6 ? std::max(1.0, distance / pace / duration) : 1.0;
 }
 
 bool ParticipantHand::reached(double t) const {
@@ -87,7 +90,7 @@ void ParticipantHand::write(double t, const core::RobotState& robot, const core:
       if (pending_) {
         const core::Pose goal = *pending_;
         pending_.reset();
-        plan(controller_for(goal, robot), t);
+        plan(controller_for(goal, robot), t, pending_pace_, pending_corridor_);
       }
     }
   } else if (reach_) {

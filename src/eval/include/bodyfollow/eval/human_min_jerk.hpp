@@ -50,6 +50,9 @@ struct MinJerkQuat {
 [[nodiscard]] inline core::Vec3 scale(const core::Vec3& a, double k) {
   return {a.x * k, a.y * k, a.z * k};
 }
+[[nodiscard]] inline double dot(const core::Vec3& a, const core::Vec3& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 [[nodiscard]] double norm(const core::Vec3& a);
 // rad: the angle of the rotation between two unit quaternions.
 [[nodiscard]] double angle_between(const core::Quat& a, const core::Quat& b);

@@ -23,6 +23,17 @@ namespace bodyfollow::eval {
 
 inline constexpr std::size_t kMaxSubmovements = 9;  // primary + up to 8 corrections
 
+// A straight corridor the hand keeps to on its way: the gap between the open fingers around
+// an object on the final approach to a grasp. Across it (`across`, unit) the person steers
+// within `width`: each sub-movement's endpoint spread across the corridor is at most what
+// fills it (an effective width 4.133 SD = width), and a sub-movement that would spread wider
+// is planned for the corridor's width instead (a slower Fitts movement). Along it and in the
+// third direction the spread is the usual one. width 0: no corridor.
+struct Corridor {
+  core::Vec3 across{};
+  double width = 0.0;  // m
+};
+
 struct ReachPlan {
   std::array<MinJerkVec3, kMaxSubmovements> submovements{};
   std::size_t count = 0;          // sub-movements used (>= 1)
@@ -45,7 +56,7 @@ struct ReachPlan {
 // tolerance_m must be > 0. Draws the endpoint noise from rng.
 [[nodiscard]] ReachPlan plan_reach(const ParticipantProfile& profile, const core::Vec3& start,
                                    const core::Vec3& target, double tolerance_m, double start_time,
-                                   HumanRandom& rng);
+                                   HumanRandom& rng, const Corridor& corridor = {});
 
 // A reach of the whole controller pose: the position follows plan_reach; the orientation turns
 // from start to target with the min-jerk law over the primary sub-movement and is then held
@@ -62,7 +73,7 @@ struct PoseReachPlan {
 
 [[nodiscard]] PoseReachPlan plan_pose_reach(const ParticipantProfile& profile,
                                             const core::Pose& start, const core::Pose& target,
-                                            double tolerance_m, double start_time,
-                                            HumanRandom& rng);
+                                            double tolerance_m, double start_time, HumanRandom& rng,
+                                            const Corridor& corridor = {});
 
 }  // namespace bodyfollow::eval

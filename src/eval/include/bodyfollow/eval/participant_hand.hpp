@@ -32,8 +32,9 @@ class ParticipantHand {
   [[nodiscard]] bool pressing(double t) const { return t < press_end_; }
 
   // Reach so that the end effector goes to `goal_B`, starting at t (re-clutching first when
-  // needed).
-  void reach(const core::Pose& goal_B, double t, const core::RobotState& robot);
+  // needed), no faster on average than `pace` (m/s), keeping to `corridor` (B) if it has one.
+  void reach(const core::Pose& goal_B, double t, const core::RobotState& robot,
+             double pace = kRobotPace, const Corridor& corridor = {});
   // The reach in progress is over (the hand at rest where it aimed).
   [[nodiscard]] bool reached(double t) const;
   // The reach (and any re-clutch and press) is over and the arm had time to follow.
@@ -51,7 +52,7 @@ class ParticipantHand {
  private:
   enum class Button { none, grip, trigger, menu };
   void press(Button button, double t);
-  void plan(const core::Pose& goal_C, double t);
+  void plan(const core::Pose& goal_C, double t, double pace, const Corridor& corridor);
   [[nodiscard]] core::Pose controller_for(const core::Pose& goal_B,
                                           const core::RobotState& robot) const;
 
@@ -65,6 +66,8 @@ class ParticipantHand {
   std::optional<ReclutchPlan> reclutch_;
   bool reclutch_grip_was_ = false;
   std::optional<core::Pose> pending_;  // the reach after the re-clutch
+  double pending_pace_ = kRobotPace;
+  Corridor pending_corridor_;
   Button button_ = Button::none;
   double press_start_ = 0.0, press_end_ = 0.0;
   bool grip_was_ = false;
