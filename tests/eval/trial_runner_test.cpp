@@ -70,6 +70,33 @@ TEST(TrialRunner, BaselineMovesTheBodyWithTouchpadPresses) {
   EXPECT_EQ(coupled, 0.0);
 }
 
+// Two trials of seed 1's study (trials.csv and participants.csv seeds) that once failed.
+TrialSpec study_trial(const std::string& scene, std::uint64_t seed, std::uint64_t participant,
+                      const std::string& log) {
+  TrialSpec s = spec(scene, "coupled", 120.0, log);
+  s.seed = seed;
+  s.profile = sample_participant_profile(participant);
+  return s;
+}
+
+TEST(TrialRunner, TheOpenGripperIsLinedUpWithTheBottleBeforeTheGrasp) {
+  // Participant 6, organizing: the arm held the hand 0.2 rad off its planned orientation at
+  // the pre-grasp, and approached along the planned heading a fingertip knocked the bottle
+  // over (knocked_over:bottle during grasp, before the line-up step).
+  const TrialResult r = run_trial(
+      study_trial("organizing", 7190187776138151153ULL, 3503661584745080818ULL, "line_up"));
+  EXPECT_TRUE(r.completed) << r.failure;
+}
+
+TEST(TrialRunner, ALoweredBottleIsLetGoWhenItRestsOnItsPlace) {
+  // Participant 12, training: the bottle touched down at a lean of 0.12 rad; pressed on, it
+  // pivoted in the grasp to 0.27 rad and fell over once let go (knocked_over:bottle during
+  // back_off, before the participant let go at the touch-down).
+  const TrialResult r = run_trial(
+      study_trial("training", 7427323885531862004ULL, 2558665151083100388ULL, "touch_down"));
+  EXPECT_TRUE(r.completed) << r.failure;
+}
+
 TEST(TrialRunner, SameSpecGivesTheSameLogBytes) {
   TrialSpec a = spec("collecting", "coupled", 15.0, "det_a");
   TrialSpec b = a;

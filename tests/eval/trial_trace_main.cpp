@@ -5,7 +5,9 @@
 // layer and the IK did.
 //   trial_trace <task> <interface> <seed> [period_s [participant_seed]]
 //   e.g. trial_trace organizing coupled 3
-// BODYFOLLOW_TRACE_CONTACTS=1 also prints the object's contacts during the grasp step.
+// BODYFOLLOW_TRACE_CONTACTS=<step> (e.g. grasp, back_off) also prints the object's contacts
+// during that step of the participant's plan.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -43,10 +45,10 @@ std::string base_filter(const bodyfollow::core::SafetyReport& safety) {
   return out;
 }
 
-// With BODYFOLLOW_TRACE_CONTACTS set, during the grasp step: every contact of the object with
-// something other than what it stands on, with the measured grasp frame (W position, B x and
-// y axes) and the two finger joints: where an open finger meets the bottle, and why.
-void print_grasp_contacts(bodyfollow::eval::TrialLoop& loop, double t) {
+// Every contact of the object with something other than the furniture, with the measured
+// grasp frame (W position, B x and y axes) and the two finger joints: where an open finger
+// meets the bottle, and why.
+void print_contacts(bodyfollow::eval::TrialLoop& loop, double t) {
   using namespace bodyfollow;
   const mjModel& m = loop.robot().model();
   const mjData& d = loop.robot().data();
@@ -104,18 +106,21 @@ int main(int argc, char** argv) {
   spec.log_path = std::filesystem::temp_directory_path() / "trial_trace.bflog";
   std::filesystem::remove(spec.log_path);
   eval::TrialLoop loop(spec);
-  const bool contacts = std::getenv("BODYFOLLOW_TRACE_CONTACTS") != nullptr;
+  const char* contacts_env = std::getenv("BODYFOLLOW_TRACE_CONTACTS");
+  const std::string contacts = contacts_env ? std::string(contacts_env) + "/" : std::string();
   std::string last_activity;
   double next_print = 0.0;
   std::printf(
       "#   t activity/motion      base x     y   yaw torso | hand(B) x     y     z | target(B) x   "
-      "  y     z | object(W) x     y     z | ik rot_err ee  elbow base_clr stop\n");
+      "  y     z | object(W) x     y     z | ik rot_err ee  elbow base_clr stop | C "
+      "controller | v base asked -> let through | tilt (rad) of the object and of the hand's z "
+      "axis\n");
   while (loop.step()) {
     const session::SessionTick& tick = loop.last_tick();
     const double t = loop.elapsed();
     const std::string activity = std::string(loop.participant().activity()) + "/" +
                                  std::string(loop.participant().body_motion());
-    if (contacts && activity.rfind("grasp/", 0) == 0) print_grasp_contacts(loop, t);
+    if (!contacts.empty() && activity.rfind(contacts, 0) == 0) print_contacts(loop, t);
     if (t + 1e-9 < next_print && activity == last_activity) continue;
     next_print = t + period;
     last_activity = activity;
@@ -125,11 +130,12 @@ int main(int argc, char** argv) {
     const auto& plan = loop.participant().plan();
     const std::size_t i = std::min(loop.participant().current(), plan.size() - 1);
     const auto object = loop.monitor().object_positions()[plan[i].index];
+    const auto axis = loop.monitor().object_axes()[plan[i].index];
     const core::SafetyReport& safety = tick.safety;
     std::printf(
         "%5.1f %-20s %6.2f %5.2f %5.2f %5.3f | %5.2f %5.2f %5.2f | %5.2f %5.2f %5.2f | %5.2f "
         "%5.2f %5.2f | %d %.3f %d/%.2f %d %5.2f %d%s | C %5.2f %5.2f %5.2f%s | v %5.2f %5.2f "
-        "%5.2f -> %5.2f %5.2f %5.2f %s\n",
+        "%5.2f -> %5.2f %5.2f %5.2f %s | tilt %.2f hand %.2f\n",
         t, activity.c_str(), tick.robot.odometry.x, tick.robot.odometry.y, tick.robot.odometry.yaw,
         tick.robot.torso, ee.p.x, ee.p.y, ee.p.z, target.p.x, target.p.y, target.p.z, object[0],
         object[1], object[2], static_cast<int>(tick.ik[side].status),
@@ -143,7 +149,8 @@ int main(int argc, char** argv) {
         tick.commands.arms[side].mode == core::ArmMode::active ? " active" : "",
         safety.base.requested.vx, safety.base.requested.vy, safety.base.requested.wz,
         safety.base.commanded.vx, safety.base.commanded.vy, safety.base.commanded.wz,
-        base_filter(safety).c_str());
+        base_filter(safety).c_str(), std::acos(std::clamp(axis[2], -1.0, 1.0)),
+        std::acos(std::clamp(1.0 - 2.0 * (ee.q.x * ee.q.x + ee.q.y * ee.q.y), -1.0, 1.0)));
   }
   const eval::TrialResult r = loop.finish();
   std::printf("%s %s task %.1f s\n", r.completed ? "completed" : "FAILED", r.failure.c_str(),

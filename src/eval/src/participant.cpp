@@ -66,12 +66,14 @@ constexpr double kReleaseLift = 0.10;      // m the open hand rises off the obje
 constexpr double kWithdraw = 0.15;         // m the open hand backs out before homing
 constexpr int kUprightTries = 3;           // re-aims of the upright turn before it is left out
 constexpr double kUprightTolerance = 0.1;  // rad a held bottle may lean when set down
-constexpr double kInsertAbove = 0.13;      // m a held bottle goes in above its place, then lowers
-constexpr double kReach = 0.55;            // m from the base centre to the object's axis
-constexpr double kLateral = 0.25;          // m the object stands to the hand's side
-constexpr double kGripperWait = 1.0;       // s the fingers take to close or open
-constexpr double kHomeWait = 3.0;          // s the arm takes to go home
-constexpr double kArrive = 0.02;           // m: a waypoint is reached
+// m: a lowered bottle whose bottom is this near its place rests on it.
+constexpr double kTouchDown = 0.005;
+constexpr double kInsertAbove = 0.13;  // m a held bottle goes in above its place, then lowers
+constexpr double kReach = 0.55;        // m from the base centre to the object's axis
+constexpr double kLateral = 0.25;      // m the object stands to the hand's side
+constexpr double kGripperWait = 1.0;   // s the fingers take to close or open
+constexpr double kHomeWait = 3.0;      // s the arm takes to go home
+constexpr double kArrive = 0.02;       // m: a waypoint is reached
 // m: a waypoint where precision does not matter (lifted, pulled back, held, above the place,
 // backing off) is left from this close once two corrections have not got nearer; the
 // tracking IK can stop a centimetre or two short near the arm's limits.
@@ -474,6 +476,15 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
                 s.place_approach, Step::lower, {.best_effort = true, .loose = kLoose});
         break;
       case Step::lower:
+        if (!pinch && s.waypoint_set && object.z <= task.release_z + kTouchDown) {
+          // The bottle has come down on its place: the person lets go now rather than press
+          // on. Pressed on, a bottle that touched down at a lean (the arm tilting the hand on
+          // the way down) pivoted further in the grasp and was let go past its balance.
+          s.hand.hold();
+          s.enter(Step::open, t);
+          s.ready_at = t + sample_simple_reaction_s(s.profile, s.rng);
+          break;
+        }
         if (s.waypoint_set && s.corrections >= kUprightTries && !s.upright_B.isIdentity()) {
           // The arm cannot turn the hand that far here: set the bottle down as it leans.
           s.upright_B.setIdentity();

@@ -40,6 +40,9 @@ class ParticipantHand {
   // The reach (and any re-clutch and press) is over and the arm had time to follow.
   [[nodiscard]] bool settled(double t) const;
 
+  // Stop the reach in progress: the controller stays where it is now.
+  void hold() { reach_.reset(); }
+
   void press_grip(double t);
   void press_trigger(double t);
   void press_menu(double t);
