@@ -115,6 +115,23 @@ TEST(TaskMonitor, ABottleLyingOnItsSideIsKnockedOverOnce) {
   EXPECT_FALSE(s.monitor.knocked_over(0));
 }
 
+TEST(TaskMonitor, ABottleLyingInItsBinIsPlacedNotKnockedOver) {
+  // Dropped into the collecting bin, it lies on its side on the bin's floor (0.015 m): still
+  // placed into the bin, as the task asks.
+  Scene s("collecting");
+  put(s.robot, "bottle", {0.7, 0.10, 0.05}, 1.5707963);
+  const auto lying = s.run(1.5);
+  EXPECT_EQ(lying[static_cast<std::size_t>(TaskEventKind::knocked_over)], 0);
+  EXPECT_FALSE(s.monitor.knocked_over(0));
+  EXPECT_EQ(lying[static_cast<std::size_t>(TaskEventKind::placed)], 1);
+  EXPECT_TRUE(s.monitor.placed(0));
+  // Lying on the table it came from, it fell over.
+  put(s.robot, "bottle", {0.7, 1.35, 0.785}, 1.5707963);
+  const auto fallen = s.run(1.5);
+  EXPECT_EQ(fallen[static_cast<std::size_t>(TaskEventKind::knocked_over)], 1);
+  EXPECT_FALSE(s.monitor.placed(0));
+}
+
 TEST(TaskMonitor, RejectsAModelWithoutTheSceneObjects) {
   Scene s("training");
   SceneDescription other =

@@ -49,6 +49,11 @@ TaskMonitor::TaskMonitor(const mjModel& model, const SceneDescription& scene,
       o.target_min[k] = target->center[k] - target->size[k] / 2;
       o.target_max[k] = target->center[k] + target->size[k] / 2;
     }
+    for (const FurnitureBox& box : scene.furniture) {
+      if (box.kind == FurnitureKind::container && box.name == so.target) {
+        o.target_is_container = true;
+      }
+    }
     if (so.kind == ObjectKind::cloth) {
       // The cloth composite's particle bodies are named <name>_B<i>_<j>.
       const std::string prefix = so.name + "_B";
@@ -165,19 +170,23 @@ void TaskMonitor::update(const mjData& data, double t) {
       }
     }
 
+    bool inside = true;
+    for (std::size_t k = 0; k < 3; ++k)
+      inside = inside && c[k] >= o.target_min[k] && c[k] <= o.target_max[k];
     if (o.body >= 0 && !o.held) {
+      // Lying in the container it belongs in (dropped into a bin, a basket, the organizer) a
+      // bottle is where the task wants it: the study's tasks place objects "into" these
+      // (Sec. IV), and how one lies there does not matter. Anywhere else it fell over.
       const bool tilted = axes_[i][2] < std::cos(config_.knock_over_tilt);  // z = cos(tilt)
-      if (tilted && !o.knocked_over) emit(TaskEventKind::knocked_over, index, o.side, t);
-      o.knocked_over = tilted;
+      const bool fallen = tilted && !(o.target_is_container && inside);
+      if (fallen && !o.knocked_over) emit(TaskEventKind::knocked_over, index, o.side, t);
+      o.knocked_over = fallen;
     }
     const bool resting = !o.held && speed < config_.settle_speed;
     o.resting_for = resting ? o.resting_for + std::max(dt, 0.0) : 0.0;
     // Where it rests untouched is its support height (not while a gripper lifts it slowly).
     const bool touched = touch[0] != 0 || touch[1] != 0 || touch[2] != 0 || touch[3] != 0;
     if (resting && !touched && o.resting_for >= config_.settle_time) o.rest_z = c[2];
-    bool inside = true;
-    for (std::size_t k = 0; k < 3; ++k)
-      inside = inside && c[k] >= o.target_min[k] && c[k] <= o.target_max[k];
     if (o.placed && (o.held || !inside)) {
       o.placed = false;
     } else if (!o.placed && inside && resting && o.resting_for >= config_.settle_time) {

@@ -100,9 +100,10 @@ class TaskMonitor {
     std::size_t particle_count = 0;
     double half_height = 0.0;  // rigid: body origin (bottom centre) to centre along body z
     Vec3 target_min{}, target_max{};
-    double rest_z = 0.0;       // centre height when it last rested, m
-    double resting_for = 0.0;  // s
-    double apart_for = 0.0;    // s without both fingers of the holder
+    bool target_is_container = false;  // a bin, a basket, the wall organizer
+    double rest_z = 0.0;               // centre height when it last rested, m
+    double resting_for = 0.0;          // s
+    double apart_for = 0.0;            // s without both fingers of the holder
     bool held = false;
     core::Side side = core::Side::left;
     bool placed = false;
