@@ -35,9 +35,7 @@ void ParticipantHand::reach(const core::Pose& goal_B, double t, const core::Robo
   if (active_ && !reclutch_ && from_rest > 0.05 && needs_reclutch(profile_, latch_C_.p, goal.p)) {
     reclutch_ = plan_reclutch(profile_, pose_.p, kRest, t, rng_);
     reclutch_grip_was_ = false;
-    pending_ = goal_B;
-    pending_pace_ = pace;
-    pending_corridor_ = corridor;
+    pending_ = PendingReach{goal_B, pace, corridor};
     reach_.reset();
     return;
   }
@@ -88,9 +86,9 @@ void ParticipantHand::write(double t, const core::RobotState& robot, const core:
     if (sample.done && !grip) {
       reclutch_.reset();
       if (pending_) {
-        const core::Pose goal = *pending_;
+        const PendingReach goal = *pending_;
         pending_.reset();
-        plan(controller_for(goal, robot), t, pending_pace_, pending_corridor_);
+        plan(controller_for(goal.goal_B, robot), t, goal.pace, goal.corridor);
       }
     }
   } else if (reach_) {

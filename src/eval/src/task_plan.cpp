@@ -145,12 +145,8 @@ std::vector<ObjectTask> scene_tasks(const sim::SceneDescription& scene, const mj
                        task.target.center[1] - 0.5 * task.target.size[1],
                        task.target.center[0] + 0.5 * task.target.size[0],
                        task.target.center[1] + 0.5 * task.target.size[1]};
-    task.release_z = task.p_W_place.z;
-    for (const sim::FurnitureBox& box : scene.furniture) {
-      if (box.kind == sim::FurnitureKind::container && box.name == object.target) {
-        task.release_z = box.top + 0.03;
-      }
-    }
+    const sim::FurnitureBox* container = sim::container_named(scene, object.target);
+    task.release_z = container != nullptr ? container->top + 0.03 : task.p_W_place.z;
     task.height = sim::object_shape(object.kind).height;
     task.covered = covered_at(scene, object.position[0], object.position[1], object.position[2]);
     task.place_covered = covered_at(scene, xy[0], xy[1], task.p_W_place.z);

@@ -73,6 +73,13 @@ ObjectShape object_shape(ObjectKind kind) {
   return {0.0, 0.0, 0.0};
 }
 
+const FurnitureBox* container_named(const SceneDescription& scene, std::string_view name) {
+  for (const FurnitureBox& box : scene.furniture) {
+    if (box.kind == FurnitureKind::container && box.name == name) return &box;
+  }
+  return nullptr;
+}
+
 SceneDescription load_scene_description(const std::filesystem::path& yaml) {
   const Reader r(yaml.string());
   YAML::Node root;

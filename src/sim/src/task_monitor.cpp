@@ -49,11 +49,7 @@ TaskMonitor::TaskMonitor(const mjModel& model, const SceneDescription& scene,
       o.target_min[k] = target->center[k] - target->size[k] / 2;
       o.target_max[k] = target->center[k] + target->size[k] / 2;
     }
-    for (const FurnitureBox& box : scene.furniture) {
-      if (box.kind == FurnitureKind::container && box.name == so.target) {
-        o.target_is_container = true;
-      }
-    }
+    o.target_is_container = container_named(scene, so.target) != nullptr;
     if (so.kind == ObjectKind::cloth) {
       // The cloth composite's particle bodies are named <name>_B<i>_<j>.
       const std::string prefix = so.name + "_B";

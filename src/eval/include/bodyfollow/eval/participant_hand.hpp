@@ -68,9 +68,13 @@ class ParticipantHand {
   double reach_stretch_ = 1.0;  // the plan's clock runs this much slower (the robot's pace)
   std::optional<ReclutchPlan> reclutch_;
   bool reclutch_grip_was_ = false;
-  std::optional<core::Pose> pending_;  // the reach after the re-clutch
-  double pending_pace_ = kRobotPace;
-  Corridor pending_corridor_;
+  // The reach after the re-clutch.
+  struct PendingReach {
+    core::Pose goal_B;
+    double pace;
+    Corridor corridor;
+  };
+  std::optional<PendingReach> pending_;
   Button button_ = Button::none;
   double press_start_ = 0.0, press_end_ = 0.0;
   bool grip_was_ = false;

@@ -7,6 +7,7 @@
 #include <array>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace bodyfollow::sim {
@@ -75,5 +76,10 @@ struct ObjectShape {
   double mass;
 };
 [[nodiscard]] ObjectShape object_shape(ObjectKind kind);
+
+// The container (bin, basket, wall organizer) called `name`, or nullptr: a target region of
+// that name is its interior.
+[[nodiscard]] const FurnitureBox* container_named(const SceneDescription& scene,
+                                                  std::string_view name);
 
 }  // namespace bodyfollow::sim

@@ -8,7 +8,8 @@
 //  - placed:   an object no gripper holds has been resting (centre speed below
 //              `settle_speed` for `settle_time`) with its centre inside its target region;
 //  - knocked_over: a rigid object no gripper holds has its own axis tilted more than
-//              `knock_over_tilt` from vertical (emitted when that becomes true): it fell;
+//              `knock_over_tilt` from vertical (emitted when that becomes true), outside
+//              the container it belongs in: it fell;
 //  - task_complete: every object of the scene is placed (emitted when that becomes true).
 // The centre of a rigid object is its bottom centre + h/2 along its own axis; the cloth's is
 // the mean of its particle bodies (its contacts are those of any particle). Construction resolves
@@ -46,7 +47,8 @@ struct TaskMonitorConfig {
              "An object is placed after resting this long inside its target region.");
     v.number("knock_over_tilt", knock_over_tilt, "rad", 0.1, 1.6,
              "A bottle no gripper holds is knocked over once its axis tilts this far from "
-             "vertical (a standing bottle that tilts past about 0.3 rad falls over).");
+             "vertical (a standing bottle that tilts past about 0.24 rad falls over); not inside "
+             "the container it belongs in, where it may lie.");
   }
 };
 
