@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <random>
 
 #include "allocation_counter.hpp"
+#include "bodyfollow/sim/base_laser.hpp"
 #include "bodyfollow/sim/mujoco_robot.hpp"
 #include "bodyfollow/sim/robot_mjcf.hpp"
 #include "bodyfollow/sim/scene_description.hpp"
@@ -228,6 +231,53 @@ TEST(BaseLaser, SeesTheTableAtTheRightRange) {
   // Rays that miss all furniture read infinity; a later read without a new scan is stale.
   core::LaserScan again;
   EXPECT_EQ(robot.read_laser(core::LaserId::front, again), core::PortStatus::stale);
+}
+
+TEST(BaseLaser, EveryRayGivesWhatMjRayGives) {
+  // The scan tests only the geoms whose bounding sphere crosses its plane; every ray must
+  // still give mj_ray's distance and geom, bit for bit. The cleaning scene has the most
+  // furniture, three bottles and the cloth; the robot drives and turns so that the rays
+  // sweep it from several poses.
+  MujocoRobot robot(scene_mjcf_path(testing::source_dir(), "cleaning"), SimConfig{});
+  LaserConfig config;
+  config.noise_stddev = 0.0;
+  BaseLaser front(robot.model(), "base_front_laser_link", config);
+  BaseLaser rear(robot.model(), "base_rear_laser_link", config);
+  mjtByte groups[mjNGROUP];
+  for (int g = 0; g < mjNGROUP; ++g) groups[g] = g == kRobotGeomGroup ? 0 : 1;
+  std::mt19937_64 rng(1);
+  int hits = 0;
+  for (int pose = 0; pose < 6; ++pose) {
+    for (int k = 0; k < 40; ++k) {
+      robot.send_base_twist({0.25, 0.1 * (pose % 3 - 1), 0.6});
+      robot.advance(0.01);
+    }
+    for (BaseLaser* laser : {&front, &rear}) {
+      core::LaserScan scan;
+      laser->scan(robot.model(), robot.data(), 0.0, rng, scan);
+      const mjData& d = robot.data();
+      const double* p = d.xpos + 3 * laser->body();
+      const double* R = d.xmat + 9 * laser->body();
+      for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+        const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+        const mjtNum direction[3] = {R[0] * std::cos(a) + R[1] * std::sin(a),
+                                     R[3] * std::cos(a) + R[4] * std::sin(a),
+                                     R[6] * std::cos(a) + R[7] * std::sin(a)};
+        int geom = -1;
+        const double expected = mj_ray(&robot.model(), &d, p, direction, groups, 1, -1, &geom);
+        int ours_geom = -1;
+        const double ours = laser->cast(robot.model(), d, p, direction, ours_geom);
+        ASSERT_EQ(ours, expected) << "pose " << pose << " ray " << i;
+        ASSERT_EQ(ours_geom, geom) << "pose " << pose << " ray " << i;
+        const bool hit = expected >= config.range_min && expected <= config.range_max;
+        const float range =
+            hit ? static_cast<float>(expected) : std::numeric_limits<float>::infinity();
+        ASSERT_EQ(scan.ranges[i], range) << "pose " << pose << " ray " << i;
+        if (hit) ++hits;
+      }
+    }
+  }
+  EXPECT_GT(hits, 1000);  // the rays do see the furniture
 }
 
 }  // namespace

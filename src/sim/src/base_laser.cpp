@@ -7,12 +7,75 @@
 #include "bodyfollow/sim/robot_mjcf.hpp"
 
 namespace bodyfollow::sim {
+namespace {
+
+// The geoms mj_ray skips whatever the pose: the robot's group (the only group the lasers
+// exclude), and geoms made invisible by their colour or their material's (as mj_ray does).
+bool ray_visible(const mjModel& m, int g) {
+  if (m.geom_group[g] == kRobotGeomGroup) return false;
+  const int material = m.geom_matid[g];
+  const float alpha = material >= 0 ? m.mat_rgba[4 * material + 3] : m.geom_rgba[4 * g + 3];
+  return alpha != 0.0f;
+}
+
+}  // namespace
 
 BaseLaser::BaseLaser(const mjModel& model, std::string_view link, const LaserConfig& config)
-    : body_(require_id(model, mjOBJ_BODY, link)), config_(config) {}
+    : body_(require_id(model, mjOBJ_BODY, link)), config_(config) {
+  for (int g = 0; g < model.ngeom; ++g) {
+    if (!ray_visible(model, g)) continue;
+    visible_.push_back(g);
+    if (model.geom_type[g] == mjGEOM_HFIELD) has_height_field_ = true;
+  }
+  candidates_.reserve(visible_.size());
+}
+
+void BaseLaser::select_candidates(const mjModel& model, const mjData& data) {
+  const mjtNum* p_WL = data.xpos + 3 * body_;
+  const mjtNum* R_WL = data.xmat + 9 * body_;  // row-major: the link's z axis is column 2
+  const mjtNum normal[3] = {R_WL[2], R_WL[5], R_WL[8]};
+  candidates_.clear();  // keeps the capacity: no allocation
+  for (int g : visible_) {
+    const mjtNum bound = model.geom_rbound[g];
+    // MuJoCo gives planes (and only planes) no bounding sphere: keep them.
+    if (bound <= 0.0) {
+      candidates_.push_back(g);
+      continue;
+    }
+    const mjtNum* c = data.geom_xpos + 3 * g;
+    const mjtNum height =
+        normal[0] * (c[0] - p_WL[0]) + normal[1] * (c[1] - p_WL[1]) + normal[2] * (c[2] - p_WL[2]);
+    if (std::abs(height) <= bound) candidates_.push_back(g);
+  }
+}
+
+double BaseLaser::cast(const mjModel& model, const mjData& data, const mjtNum origin[3],
+                       const mjtNum direction[3], int& geom) const {
+  if (has_height_field_) {
+    mjtByte groups[mjNGROUP];
+    for (int g = 0; g < mjNGROUP; ++g) groups[g] = g == kRobotGeomGroup ? 0 : 1;
+    return mj_ray(&model, &data, origin, direction, groups, 1, -1, &geom);
+  }
+  // mj_ray's loop over the candidates: the nearest non-negative distance, the first geom on a
+  // tie; meshes by their own test.
+  double nearest = -1.0;
+  geom = -1;
+  for (int g : candidates_) {
+    const int type = model.geom_type[g];
+    const double d = type == mjGEOM_MESH
+                         ? mj_rayMesh(&model, &data, g, origin, direction)
+                         : mju_rayGeom(data.geom_xpos + 3 * g, data.geom_xmat + 9 * g,
+                                       model.geom_size + 3 * g, origin, direction, type);
+    if (d >= 0.0 && (d < nearest || nearest < 0.0)) {
+      nearest = d;
+      geom = g;
+    }
+  }
+  return nearest;
+}
 
 void BaseLaser::scan(const mjModel& model, const mjData& data, double stamp, std::mt19937_64& rng,
-                     core::LaserScan& out) const {
+                     core::LaserScan& out) {
   const auto rays = static_cast<std::size_t>(config_.rays);
   out.ranges.resize(rays);  // allocates only on the first scan
   out.stamp = stamp;
@@ -21,9 +84,7 @@ void BaseLaser::scan(const mjModel& model, const mjData& data, double stamp, std
   out.range_min = config_.range_min;
   out.range_max = config_.range_max;
 
-  // Every group but the robot's.
-  mjtByte groups[mjNGROUP];
-  for (int g = 0; g < mjNGROUP; ++g) groups[g] = g == kRobotGeomGroup ? 0 : 1;
+  select_candidates(model, data);
   const mjtNum* p_WL = data.xpos + 3 * body_;
   const mjtNum* R_WL = data.xmat + 9 * body_;  // row-major
   std::normal_distribution<double> noise(0.0, config_.noise_stddev);
@@ -35,7 +96,7 @@ void BaseLaser::scan(const mjModel& model, const mjData& data, double stamp, std
     const mjtNum direction[3] = {R_WL[0] * c + R_WL[1] * s, R_WL[3] * c + R_WL[4] * s,
                                  R_WL[6] * c + R_WL[7] * s};
     int geom = -1;
-    double range = mj_ray(&model, &data, p_WL, direction, groups, 1, -1, &geom);
+    double range = cast(model, data, p_WL, direction, geom);
     if (config_.noise_stddev > 0.0 && range >= 0.0) range += noise(rng);
     const bool hit = range >= config_.range_min && range <= config_.range_max;
     out.ranges[i] = hit ? static_cast<float>(range) : std::numeric_limits<float>::infinity();
