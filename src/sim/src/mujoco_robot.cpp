@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "bodyfollow/sim/contact_prefilter.hpp"
 #include "bodyfollow/sim/head_camera.hpp"
 #include "bodyfollow/sim/robot_mjcf.hpp"
 
@@ -36,6 +37,7 @@ MujocoRobot::MujocoRobot(ModelPtr model, const SimConfig& config)
       config_(config),
       rng_(config.seed),
       lasers_(make_lasers(*model_, config.lasers)) {
+  install_contact_prefilter();
   mjModel& m = *model_;
   if (!(config.physics_timestep > 0.0)) {
     throw std::invalid_argument("SimConfig.physics_timestep must be > 0");
