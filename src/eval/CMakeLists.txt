@@ -1,4 +1,5 @@
 # Session logs, measures, replay, (later) synthetic operator, study runner, statistics.
+find_package(ZLIB REQUIRED)
 bodyfollow_module(eval
   SOURCES
     src/crc32.cpp
@@ -34,7 +35,7 @@ bodyfollow_module(eval
     src/human_mode_chooser.cpp
   DEPENDS bodyfollow::core bodyfollow::config bodyfollow::kinematics bodyfollow::session
           bodyfollow::sim Threads::Threads
-  PRIVATE_DEPENDS nlohmann_json::nlohmann_json)
+  PRIVATE_DEPENDS nlohmann_json::nlohmann_json ZLIB::ZLIB)
 
 # The software version written into every session log: `git describe` at configure time
 # when the source tree is a git checkout, else the project version.

@@ -51,6 +51,16 @@ TEST(LogFormat, Crc32MatchesTheStandardCheckValue) {
             0xCBF43926u);
 }
 
+TEST(LogFormat, Crc32ChainsAcrossPiecesAndEmptyOnes) {
+  // A record's CRC runs over its type and then its payload, which may be empty.
+  const std::string check = "123456789";
+  const auto* bytes = reinterpret_cast<const std::uint8_t*>(check.data());
+  std::uint32_t crc = crc32({bytes, 4});
+  crc = crc32(std::span<const std::uint8_t>{}, crc);
+  crc = crc32({bytes + 4, 5}, crc);
+  EXPECT_EQ(crc, 0xCBF43926u);
+}
+
 TEST(LogFile, RoundTripsRecordsAndMetadata) {
   const fs::path path = fresh_path("roundtrip.bflog");
   {

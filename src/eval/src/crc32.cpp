@@ -1,28 +1,28 @@
-#include <array>
+#include <zlib.h>
+
+#include <algorithm>
+#include <limits>
 
 #include "bodyfollow/eval/log_format.hpp"
 
 namespace bodyfollow::eval {
-namespace {
 
-constexpr std::array<std::uint32_t, 256> make_crc_table() {
-  std::array<std::uint32_t, 256> table{};
-  for (std::uint32_t i = 0; i < 256; ++i) {
-    std::uint32_t c = i;
-    for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-    table[i] = c;
-  }
-  return table;
-}
-
-constexpr std::array<std::uint32_t, 256> kCrcTable = make_crc_table();
-
-}  // namespace
-
+// zlib's CRC-32 is the same code (IEEE 802.3, reflected; a running value chains as ours did)
+// and processes several bytes per step: the byte-at-a-time table it replaced cost 1.5 % of a
+// cleaning trial (every record is checked when written and again when read back).
 std::uint32_t crc32(std::span<const std::uint8_t> bytes, std::uint32_t crc) {
-  crc = ~crc;
-  for (const std::uint8_t b : bytes) crc = kCrcTable[(crc ^ b) & 0xFFu] ^ (crc >> 8);
-  return ~crc;
+  // Nothing to add (zlib would answer a null buffer, as an empty span may have, with 0).
+  if (bytes.empty()) return crc;
+  uLong value = crc;
+  const std::uint8_t* data = bytes.data();
+  std::size_t left = bytes.size();
+  while (left > 0) {  // zlib takes at most a uInt per call
+    const auto n = static_cast<uInt>(std::min<std::size_t>(left, std::numeric_limits<uInt>::max()));
+    value = ::crc32(value, data, n);
+    data += n;
+    left -= n;
+  }
+  return static_cast<std::uint32_t>(value);
 }
 
 }  // namespace bodyfollow::eval

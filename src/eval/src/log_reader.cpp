@@ -2,7 +2,6 @@
 
 #include <cstring>
 #include <fstream>
-#include <iterator>
 #include <stdexcept>
 
 #include "bodyfollow/eval/log_format.hpp"
@@ -21,12 +20,21 @@ const char* to_string(LogEnd end) {
   return "?";
 }
 
-LogContents read_log(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
+std::vector<std::uint8_t> read_log_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw std::runtime_error("cannot open session log '" + path.string() + "'");
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
-                                        std::istreambuf_iterator<char>());
-  return parse_log(bytes, path.string());
+  const std::streamoff size = in.tellg();
+  if (size < 0) throw std::runtime_error("cannot read session log '" + path.string() + "'");
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
+  in.seekg(0);
+  if (!in.read(reinterpret_cast<char*>(bytes.data()), size)) {
+    throw std::runtime_error("cannot read session log '" + path.string() + "'");
+  }
+  return bytes;
+}
+
+LogContents read_log(const std::filesystem::path& path) {
+  return parse_log(read_log_bytes(path), path.string());
 }
 
 LogContents parse_log(std::span<const std::uint8_t> bytes, std::string_view name) {

@@ -1,7 +1,5 @@
 #include "bodyfollow/eval/session_log.hpp"
 
-#include <fstream>
-#include <iterator>
 #include <stdexcept>
 
 #include "bodyfollow/eval/log_format.hpp"
@@ -69,11 +67,7 @@ Session parse_session(std::span<const std::uint8_t> bytes, std::string_view name
 }
 
 Session read_session(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open session log '" + path.string() + "'");
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
-                                        std::istreambuf_iterator<char>());
-  return parse_session(bytes, path.string());
+  return parse_session(read_log_bytes(path), path.string());
 }
 
 }  // namespace bodyfollow::eval

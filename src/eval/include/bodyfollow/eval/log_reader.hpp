@@ -39,4 +39,8 @@ struct LogContents {
 
 [[nodiscard]] const char* to_string(LogEnd end);
 
+// The whole file, read by its size in one call (a 250 s trial's log is about 50 MB). Throws
+// std::runtime_error naming the file if it cannot be opened or read.
+[[nodiscard]] std::vector<std::uint8_t> read_log_bytes(const std::filesystem::path& path);
+
 }  // namespace bodyfollow::eval
