@@ -16,13 +16,24 @@ args=(study --participants 2 --phases training --seed 7 --quiet)
 # One trial at a time, killed while its second trial runs (a partial log on disk).
 "$bodyfollow" "${args[@]}" --jobs 1 --out "$work/resumed" > "$work/killed.txt" 2>&1 &
 runner=$!
-for _ in $(seq 1 1200); do
-  n=$( (find "$work/resumed/trials" -name '*.json' 2>/dev/null || true) | wc -l)
-  [ "$n" -ge 1 ] && break
-  sleep 0.25
+# Kill when a trial after the first is under way: its log is on disk but its result is not.
+# (A fixed delay after the first result raced the trials, which take about a second each.)
+count() { (find "$work/resumed/$1" -name "$2" 2>/dev/null || true) | wc -l; }
+under_way() {
+  local done logs
+  done=$(count trials '*.json')
+  logs=$(count logs '*.bflog')
+  [ "$done" -ge 1 ] && [ "$logs" -gt "$done" ]
+}
+found=
+for _ in $(seq 1 6000); do
+  if under_way; then
+    sleep 0.2  # some ticks into it
+    if under_way; then found=1; break; fi
+  fi
+  sleep 0.05
 done
-[ "$n" -ge 1 ] || { echo "no trial finished in 300 s"; kill -9 $runner; exit 1; }
-sleep 1.5
+[ -n "$found" ] || { echo "no second trial under way in 300 s"; kill -9 $runner; exit 1; }
 kill -9 $runner
 wait $runner 2>/dev/null || true
 runner=
