@@ -10,20 +10,40 @@
     <light name="ceiling" pos="0 0 3" dir="0 0 -1" directional="true" diffuse="0.6 0.6 0.6" castshadow="false"/>
     <light name="lamp" pos="1 0.5 2.5" dir="-0.3 -0.2 -1" diffuse="0.4 0.4 0.4"/>
     <geom name="floor" type="plane" size="6 6 0.1" material="floor" contype="2" conaffinity="2"/>
-    <geom name="table_high" type="box" pos="0.9 0 0.375" size="0.3 0.45 0.375" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
-    <geom name="table_low" type="box" pos="0 1.15 0.25" size="0.45 0.3 0.25" rgba="0.45 0.35 0.25 1" contype="3" conaffinity="3"/>
-    <geom name="shelf_side_front" type="box" pos="0.42 -1.2 0.7" size="0.015 0.2 0.7" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
-    <geom name="shelf_side_back" type="box" pos="-0.42 -1.2 0.7" size="0.015 0.2 0.7" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
-    <geom name="shelf_back" type="box" pos="0 -1.415 0.7" size="0.435 0.015 0.7" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
-    <geom name="shelf_board_1" type="box" pos="0 -1.2 0.385" size="0.405 0.2 0.015" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
-    <geom name="shelf_board_2" type="box" pos="0 -1.2 0.785" size="0.405 0.2 0.015" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
-    <geom name="shelf_board_3" type="box" pos="0 -1.2 1.185" size="0.405 0.2 0.015" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
-    <geom name="wall" type="box" pos="-1.35 0 1" size="0.05 1.2 1" rgba="0.85 0.85 0.8 1" contype="3" conaffinity="3"/>
-    <geom name="wall_organizer_floor" type="box" pos="-1.15 0 0.9075" size="0.15 0.25 0.0075" rgba="0.3 0.45 0.6 1" contype="3" conaffinity="3"/>
-    <geom name="wall_organizer_wall_px" type="box" pos="-1.0075 0 0.975" size="0.0075 0.25 0.075" rgba="0.3 0.45 0.6 1" contype="3" conaffinity="3"/>
-    <geom name="wall_organizer_wall_nx" type="box" pos="-1.2925 0 0.975" size="0.0075 0.25 0.075" rgba="0.3 0.45 0.6 1" contype="3" conaffinity="3"/>
-    <geom name="wall_organizer_wall_py" type="box" pos="-1.15 0.2425 0.975" size="0.135 0.0075 0.075" rgba="0.3 0.45 0.6 1" contype="3" conaffinity="3"/>
-    <geom name="wall_organizer_wall_ny" type="box" pos="-1.15 -0.2425 0.975" size="0.135 0.0075 0.075" rgba="0.3 0.45 0.6 1" contype="3" conaffinity="3"/>
+    <body name="table_high">
+      <geom name="table_high" type="box" pos="0.9 0 0.375" size="0.3 0.45 0.375" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
+    </body>
+    <body name="table_low">
+      <geom name="table_low" type="box" pos="0 1.15 0.25" size="0.45 0.3 0.25" rgba="0.45 0.35 0.25 1" contype="3" conaffinity="3"/>
+    </body>
+    <body name="shelf_side_front">
+      <geom name="shelf_side_front" type="box" pos="0.42 -1.2 0.7" size="0.015 0.2 0.7" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
+    </body>
+    <body name="shelf_side_back">
+      <geom name="shelf_side_back" type="box" pos="-0.42 -1.2 0.7" size="0.015 0.2 0.7" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
+    </body>
+    <body name="shelf_back">
+      <geom name="shelf_back" type="box" pos="0 -1.415 0.7" size="0.435 0.015 0.7" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
+    </body>
+    <body name="shelf_board_1">
+      <geom name="shelf_board_1" type="box" pos="0 -1.2 0.385" size="0.405 0.2 0.015" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
+    </body>
+    <body name="shelf_board_2">
+      <geom name="shelf_board_2" type="box" pos="0 -1.2 0.785" size="0.405 0.2 0.015" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
+    </body>
+    <body name="shelf_board_3">
+      <geom name="shelf_board_3" type="box" pos="0 -1.2 1.185" size="0.405 0.2 0.015" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
+    </body>
+    <body name="wall">
+      <geom name="wall" type="box" pos="-1.35 0 1" size="0.05 1.2 1" rgba="0.85 0.85 0.8 1" contype="3" conaffinity="3"/>
+    </body>
+    <body name="wall_organizer">
+      <geom name="wall_organizer_floor" type="box" pos="-1.15 0 0.9075" size="0.15 0.25 0.0075" rgba="0.3 0.45 0.6 1" contype="3" conaffinity="3"/>
+      <geom name="wall_organizer_wall_px" type="box" pos="-1.0075 0 0.975" size="0.0075 0.25 0.075" rgba="0.3 0.45 0.6 1" contype="3" conaffinity="3"/>
+      <geom name="wall_organizer_wall_nx" type="box" pos="-1.2925 0 0.975" size="0.0075 0.25 0.075" rgba="0.3 0.45 0.6 1" contype="3" conaffinity="3"/>
+      <geom name="wall_organizer_wall_py" type="box" pos="-1.15 0.2425 0.975" size="0.135 0.0075 0.075" rgba="0.3 0.45 0.6 1" contype="3" conaffinity="3"/>
+      <geom name="wall_organizer_wall_ny" type="box" pos="-1.15 -0.2425 0.975" size="0.135 0.0075 0.075" rgba="0.3 0.45 0.6 1" contype="3" conaffinity="3"/>
+    </body>
     <body name="bottle_1" pos="0.72 0.2 0.75">
       <joint name="bottle_1_free" type="free"/>
       <geom name="bottle_1" type="capsule" fromto="0 0 0.036 0 0 0.168" size="0.032" mass="0.23" rgba="0.1 0.6 0.2 1" contype="3" conaffinity="3" friction="1.2 0.01 0.0002" condim="4"/>

@@ -10,12 +10,16 @@
     <light name="ceiling" pos="0 0 3" dir="0 0 -1" directional="true" diffuse="0.6 0.6 0.6" castshadow="false"/>
     <light name="lamp" pos="1 0.5 2.5" dir="-0.3 -0.2 -1" diffuse="0.4 0.4 0.4"/>
     <geom name="floor" type="plane" size="6 6 0.1" material="floor" contype="2" conaffinity="2"/>
-    <geom name="table" type="box" pos="0.85 0.95 0.375" size="0.3 0.65 0.375" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
-    <geom name="bin_floor" type="box" pos="0.7 0 0.0075" size="0.17 0.17 0.0075" rgba="0.3 0.3 0.35 1" contype="3" conaffinity="3"/>
-    <geom name="bin_wall_px" type="box" pos="0.8625 0 0.175" size="0.0075 0.17 0.175" rgba="0.3 0.3 0.35 1" contype="3" conaffinity="3"/>
-    <geom name="bin_wall_nx" type="box" pos="0.5375 0 0.175" size="0.0075 0.17 0.175" rgba="0.3 0.3 0.35 1" contype="3" conaffinity="3"/>
-    <geom name="bin_wall_py" type="box" pos="0.7 0.1625 0.175" size="0.155 0.0075 0.175" rgba="0.3 0.3 0.35 1" contype="3" conaffinity="3"/>
-    <geom name="bin_wall_ny" type="box" pos="0.7 -0.1625 0.175" size="0.155 0.0075 0.175" rgba="0.3 0.3 0.35 1" contype="3" conaffinity="3"/>
+    <body name="table">
+      <geom name="table" type="box" pos="0.85 0.95 0.375" size="0.3 0.65 0.375" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
+    </body>
+    <body name="bin">
+      <geom name="bin_floor" type="box" pos="0.7 0 0.0075" size="0.17 0.17 0.0075" rgba="0.3 0.3 0.35 1" contype="3" conaffinity="3"/>
+      <geom name="bin_wall_px" type="box" pos="0.8625 0 0.175" size="0.0075 0.17 0.175" rgba="0.3 0.3 0.35 1" contype="3" conaffinity="3"/>
+      <geom name="bin_wall_nx" type="box" pos="0.5375 0 0.175" size="0.0075 0.17 0.175" rgba="0.3 0.3 0.35 1" contype="3" conaffinity="3"/>
+      <geom name="bin_wall_py" type="box" pos="0.7 0.1625 0.175" size="0.155 0.0075 0.175" rgba="0.3 0.3 0.35 1" contype="3" conaffinity="3"/>
+      <geom name="bin_wall_ny" type="box" pos="0.7 -0.1625 0.175" size="0.155 0.0075 0.175" rgba="0.3 0.3 0.35 1" contype="3" conaffinity="3"/>
+    </body>
     <body name="bottle" pos="0.7 1.35 0.75">
       <joint name="bottle_free" type="free"/>
       <geom name="bottle" type="capsule" fromto="0 0 0.036 0 0 0.168" size="0.032" mass="0.23" rgba="0.1 0.6 0.2 1" contype="3" conaffinity="3" friction="1.2 0.01 0.0002" condim="4"/>

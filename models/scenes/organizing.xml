@@ -10,12 +10,24 @@
     <light name="ceiling" pos="0 0 3" dir="0 0 -1" directional="true" diffuse="0.6 0.6 0.6" castshadow="false"/>
     <light name="lamp" pos="1 0.5 2.5" dir="-0.3 -0.2 -1" diffuse="0.4 0.4 0.4"/>
     <geom name="floor" type="plane" size="6 6 0.1" material="floor" contype="2" conaffinity="2"/>
-    <geom name="shelf_side_left" type="box" pos="0.85 0.42 0.625" size="0.2 0.015 0.625" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
-    <geom name="shelf_side_right" type="box" pos="0.85 -0.42 0.625" size="0.2 0.015 0.625" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
-    <geom name="shelf_back" type="box" pos="1.065 0 0.625" size="0.015 0.435 0.625" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
-    <geom name="shelf_board_lower" type="box" pos="0.85 0 0.435" size="0.2 0.405 0.015" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
-    <geom name="shelf_board_upper" type="box" pos="0.85 0 0.835" size="0.2 0.405 0.015" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
-    <geom name="shelf_top" type="box" pos="0.85 0 1.235" size="0.2 0.405 0.015" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
+    <body name="shelf_side_left">
+      <geom name="shelf_side_left" type="box" pos="0.85 0.42 0.625" size="0.2 0.015 0.625" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
+    </body>
+    <body name="shelf_side_right">
+      <geom name="shelf_side_right" type="box" pos="0.85 -0.42 0.625" size="0.2 0.015 0.625" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
+    </body>
+    <body name="shelf_back">
+      <geom name="shelf_back" type="box" pos="1.065 0 0.625" size="0.015 0.435 0.625" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
+    </body>
+    <body name="shelf_board_lower">
+      <geom name="shelf_board_lower" type="box" pos="0.85 0 0.435" size="0.2 0.405 0.015" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
+    </body>
+    <body name="shelf_board_upper">
+      <geom name="shelf_board_upper" type="box" pos="0.85 0 0.835" size="0.2 0.405 0.015" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
+    </body>
+    <body name="shelf_top">
+      <geom name="shelf_top" type="box" pos="0.85 0 1.235" size="0.2 0.405 0.015" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
+    </body>
     <body name="bottle" pos="0.72 0 0.45">
       <joint name="bottle_free" type="free"/>
       <geom name="bottle" type="capsule" fromto="0 0 0.036 0 0 0.168" size="0.032" mass="0.23" rgba="0.1 0.6 0.2 1" contype="3" conaffinity="3" friction="1.2 0.01 0.0002" condim="4"/>

@@ -10,13 +10,19 @@
     <light name="ceiling" pos="0 0 3" dir="0 0 -1" directional="true" diffuse="0.6 0.6 0.6" castshadow="false"/>
     <light name="lamp" pos="1 0.5 2.5" dir="-0.3 -0.2 -1" diffuse="0.4 0.4 0.4"/>
     <geom name="floor" type="plane" size="6 6 0.1" material="floor" contype="2" conaffinity="2"/>
-    <geom name="table" type="box" pos="0.85 0 0.375" size="0.3 0.4 0.375" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
-    <geom name="side_table" type="box" pos="0 0.95 0.3" size="0.4 0.25 0.3" rgba="0.45 0.35 0.25 1" contype="3" conaffinity="3"/>
-    <geom name="basket_floor" type="box" pos="0 0.85 0.606" size="0.18 0.13 0.006" rgba="0.7 0.55 0.3 1" contype="3" conaffinity="3"/>
-    <geom name="basket_wall_px" type="box" pos="0.174 0.85 0.675" size="0.006 0.13 0.075" rgba="0.7 0.55 0.3 1" contype="3" conaffinity="3"/>
-    <geom name="basket_wall_nx" type="box" pos="-0.174 0.85 0.675" size="0.006 0.13 0.075" rgba="0.7 0.55 0.3 1" contype="3" conaffinity="3"/>
-    <geom name="basket_wall_py" type="box" pos="0 0.974 0.675" size="0.168 0.006 0.075" rgba="0.7 0.55 0.3 1" contype="3" conaffinity="3"/>
-    <geom name="basket_wall_ny" type="box" pos="0 0.726 0.675" size="0.168 0.006 0.075" rgba="0.7 0.55 0.3 1" contype="3" conaffinity="3"/>
+    <body name="table">
+      <geom name="table" type="box" pos="0.85 0 0.375" size="0.3 0.4 0.375" rgba="0.55 0.4 0.25 1" contype="3" conaffinity="3"/>
+    </body>
+    <body name="side_table">
+      <geom name="side_table" type="box" pos="0 0.95 0.3" size="0.4 0.25 0.3" rgba="0.45 0.35 0.25 1" contype="3" conaffinity="3"/>
+    </body>
+    <body name="basket">
+      <geom name="basket_floor" type="box" pos="0 0.85 0.606" size="0.18 0.13 0.006" rgba="0.7 0.55 0.3 1" contype="3" conaffinity="3"/>
+      <geom name="basket_wall_px" type="box" pos="0.174 0.85 0.675" size="0.006 0.13 0.075" rgba="0.7 0.55 0.3 1" contype="3" conaffinity="3"/>
+      <geom name="basket_wall_nx" type="box" pos="-0.174 0.85 0.675" size="0.006 0.13 0.075" rgba="0.7 0.55 0.3 1" contype="3" conaffinity="3"/>
+      <geom name="basket_wall_py" type="box" pos="0 0.974 0.675" size="0.168 0.006 0.075" rgba="0.7 0.55 0.3 1" contype="3" conaffinity="3"/>
+      <geom name="basket_wall_ny" type="box" pos="0 0.726 0.675" size="0.168 0.006 0.075" rgba="0.7 0.55 0.3 1" contype="3" conaffinity="3"/>
+    </body>
     <body name="spray_bottle" pos="0.7 0.1 0.75">
       <joint name="spray_bottle_free" type="free"/>
       <geom name="spray_bottle" type="capsule" fromto="0 0 0.04 0 0 0.204" size="0.036" mass="0.28" rgba="0.9 0.9 0.95 1" contype="3" conaffinity="3" friction="1.2 0.01 0.0002" condim="4"/>

@@ -43,13 +43,13 @@ const char* kClothContact = " solref=\"0.004 1\" solimp=\"0.99 0.999 0.001\" sol
 
 void box_geom(std::ostringstream& out, const std::string& name, double cx, double cy, double bottom,
               double top, double sx, double sy, const std::array<double, 4>& rgba) {
-  out << "    <geom name=\"" << name << "\" type=\"box\" pos=\""
+  out << "      <geom name=\"" << name << "\" type=\"box\" pos=\""
       << vec({cx, cy, (bottom + top) / 2}) << "\" size=\""
       << vec({sx / 2, sy / 2, (top - bottom) / 2}) << "\" rgba=\""
       << vec({rgba[0], rgba[1], rgba[2], rgba[3]}) << "\"" << kCollision << "/>\n";
 }
 
-void furniture(std::ostringstream& out, const FurnitureBox& f) {
+void furniture_geoms(std::ostringstream& out, const FurnitureBox& f) {
   if (f.kind == FurnitureKind::box) {
     box_geom(out, f.name, f.center[0], f.center[1], f.bottom, f.top, f.size[0], f.size[1], f.rgba);
     return;
@@ -62,6 +62,17 @@ void furniture(std::ostringstream& out, const FurnitureBox& f) {
   box_geom(out, f.name + "_wall_nx", x - (sx - w) / 2, y, f.bottom, f.top, w, sy, f.rgba);
   box_geom(out, f.name + "_wall_py", x, y + (sy - w) / 2, f.bottom, f.top, sx - 2 * w, w, f.rgba);
   box_geom(out, f.name + "_wall_ny", x, y - (sy - w) / 2, f.bottom, f.top, sx - 2 * w, w, f.rgba);
+}
+
+// Each piece of furniture is a body of its own, fixed to the world (no joint), with its geoms
+// in world coordinates. MuJoCo 2.2 collides every geom of the world body with every body of
+// the scene (the sweep-and-prune broad phase leaves the world body out); as bodies of their
+// own the tables, shelves and containers are pruned like the rest, so a cloth particle on the
+// low table is no longer tested against the shelf's boards.
+void furniture(std::ostringstream& out, const FurnitureBox& f) {
+  out << "    <body name=\"" << f.name << "\">\n";
+  furniture_geoms(out, f);
+  out << "    </body>\n";
 }
 
 void object(std::ostringstream& out, const SceneObject& o) {
