@@ -272,9 +272,12 @@ std::string generate_robot_mjcf(const std::filesystem::path& urdf_path) {
       << "<mujoco model=\"" << urdf.name() << "\">\n"
       << "  <compiler angle=\"radian\" inertiafromgeom=\"auto\"/>\n"
       // Sparse constraint Jacobians: MuJoCo's "auto" picked dense ones for the cleaning scene,
-      // which cost it a third of its step (docs/simulation.md, "Benchmark").
+      // which cost it a third of its step (docs/simulation.md, "Benchmark"). The Newton
+      // solver stops at a relative improvement of 1e-6 instead of MuJoCo's 1e-8: a tenth
+      // less CPU per simulated second in a cleaning trial, the same study outcomes and the
+      // same scripted grasps (docs/simulation.md, "Solver tolerance").
       << "  <option timestep=\"0.002\" integrator=\"Euler\" cone=\"elliptic\" "
-         "impratio=\"10\" jacobian=\"sparse\"/>\n"
+         "impratio=\"10\" jacobian=\"sparse\" tolerance=\"1e-6\"/>\n"
       << "  <size njmax=\"1500\" nconmax=\"300\"/>\n"
       << "  <visual>\n"
       << "    <global offwidth=\"" << kHeadCameraWidth << "\" offheight=\"" << kHeadCameraHeight
