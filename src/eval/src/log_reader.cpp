@@ -38,6 +38,16 @@ LogContents read_log(const std::filesystem::path& path) {
 }
 
 LogContents parse_log(std::span<const std::uint8_t> bytes, std::string_view name) {
+  std::vector<LogRecord> records;
+  LogContents log = scan_log(bytes, name, [&records](const LogRecordView& record) {
+    records.push_back({record.type, {record.payload.begin(), record.payload.end()}});
+  });
+  log.records = std::move(records);
+  return log;
+}
+
+LogContents scan_log(std::span<const std::uint8_t> bytes, std::string_view name,
+                     const std::function<void(const LogRecordView&)>& on_record) {
   const std::string where = "session log '" + std::string(name) + "'";
   if (bytes.size() < 16 || std::memcmp(bytes.data(), kLogMagic.data(), kLogMagic.size()) != 0) {
     throw std::runtime_error(where + " is not a bodyfollow log (bad magic)");
@@ -60,11 +70,12 @@ LogContents parse_log(std::span<const std::uint8_t> bytes, std::string_view name
   log.meta_json.assign(reinterpret_cast<const char*>(meta), meta_length);
 
   std::size_t offset = 16 + meta_length + 4;
+  std::size_t count = 0;
   log.recovered_bytes = offset;
   const auto stop = [&](LogEnd end, const std::string& why) {
     log.end = end;
-    log.end_detail = why + " at byte " + std::to_string(offset) + " after " +
-                     std::to_string(log.records.size()) + " records";
+    log.end_detail =
+        why + " at byte " + std::to_string(offset) + " after " + std::to_string(count) + " records";
   };
   while (offset < bytes.size()) {
     if (bytes.size() - offset < kRecordHeaderBytes) {
@@ -87,12 +98,13 @@ LogContents parse_log(std::span<const std::uint8_t> bytes, std::string_view name
       stop(LogEnd::corrupt_record, "record CRC mismatch");
       break;
     }
-    log.records.push_back({type, {payload.begin(), payload.end()}});
+    on_record({type, payload});
+    ++count;
     offset += kRecordHeaderBytes + length;
     log.recovered_bytes = offset;
   }
   if (log.end == LogEnd::clean) {
-    log.end_detail = "clean end after " + std::to_string(log.records.size()) + " records";
+    log.end_detail = "clean end after " + std::to_string(count) + " records";
   }
   return log;
 }

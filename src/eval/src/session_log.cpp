@@ -36,33 +36,33 @@ std::string Session::recovery_summary() const {
 }
 
 Session parse_session(std::span<const std::uint8_t> bytes, std::string_view name) {
-  LogContents log = parse_log(bytes, name);
   Session s;
+  // Every record but the header is about a tick's size: reserve once instead of regrowing.
+  s.ticks.reserve(bytes.size() / (kRecordHeaderBytes + tick_payload_bytes()) + 1);
+  // The ticks are decoded where they lie in `bytes` (most of a log is ticks).
+  const LogContents log = scan_log(bytes, name, [&](const LogRecordView& record) {
+    if (record.type != kTickRecordType) {
+      ++s.other_records;
+      return;
+    }
+    TickRecord& tick = s.ticks.emplace_back();
+    const DecodeResult r = decode_tick(record.payload, tick);
+    if (r.error != DecodeError::none) {
+      const auto offset =
+          static_cast<std::uint64_t>(record.payload.data() - bytes.data()) - kRecordHeaderBytes;
+      throw std::runtime_error(
+          std::string(name) + ": record " + std::to_string(s.ticks.size() - 1) + " at byte " +
+          std::to_string(offset) + ": " + to_string(r.error) + " (version " +
+          std::to_string(r.version) + ", payload byte " + std::to_string(r.offset) +
+          ", this build reads version " + std::to_string(kTickPayloadVersion) + ")");
+    }
+  });
   s.meta = meta_from_json(log.meta_json, name);
   s.format_version = log.format_version;
   s.end = log.end;
   s.end_detail = log.end_detail;
   s.file_bytes = log.file_bytes;
   s.recovered_bytes = log.recovered_bytes;
-  s.ticks.reserve(log.records.size());
-  // Offsets for messages: the header is magic, version, length, meta, crc.
-  std::uint64_t offset = 8 + 4 + 4 + log.meta_json.size() + 4;
-  for (const LogRecord& record : log.records) {
-    if (record.type == kTickRecordType) {
-      TickRecord& tick = s.ticks.emplace_back();
-      const DecodeResult r = decode_tick(record.payload, tick);
-      if (r.error != DecodeError::none) {
-        throw std::runtime_error(
-            std::string(name) + ": record " + std::to_string(s.ticks.size() - 1) + " at byte " +
-            std::to_string(offset) + ": " + to_string(r.error) + " (version " +
-            std::to_string(r.version) + ", payload byte " + std::to_string(r.offset) +
-            ", this build reads version " + std::to_string(kTickPayloadVersion) + ")");
-      }
-    } else {
-      ++s.other_records;
-    }
-    offset += kRecordHeaderBytes + record.payload.size();
-  }
   return s;
 }
 

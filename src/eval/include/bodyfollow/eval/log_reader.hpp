@@ -3,6 +3,7 @@
 // why reading stopped (a cut-off tail after a crash is expected; corruption is reported).
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -36,6 +37,17 @@ struct LogContents {
 [[nodiscard]] LogContents read_log(const std::filesystem::path& path);
 // The same, on bytes already in memory; `name` is used in error messages.
 [[nodiscard]] LogContents parse_log(std::span<const std::uint8_t> bytes, std::string_view name);
+
+// A record where it lies in the bytes being read (valid as long as they are).
+struct LogRecordView {
+  std::uint16_t type = 0;
+  std::span<const std::uint8_t> payload;
+};
+// parse_log without the copies: hands every intact record, in order, to `on_record` and
+// returns the rest of LogContents (`records` stays empty). For readers that decode each record
+// at once (a 250 s trial's log has 25,000 records, 53 MB).
+[[nodiscard]] LogContents scan_log(std::span<const std::uint8_t> bytes, std::string_view name,
+                                   const std::function<void(const LogRecordView&)>& on_record);
 
 [[nodiscard]] const char* to_string(LogEnd end);
 
