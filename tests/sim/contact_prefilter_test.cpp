@@ -71,8 +71,7 @@ TEST(ContactPrefilter, TheSimulationIsBitForBitTheSameWithoutIt) {
   const SwingRun without = drive_and_swing(nullptr);
   g_skipped = 0;
   const SwingRun with = drive_and_swing(counting_prefilter);
-  install_contact_prefilter();  // restore: the process keeps its prefilter
-  mjcb_contactfilter = contact_prefilter;
+  mjcb_contactfilter = contact_prefilter;  // restore: the process keeps its prefilter
   // The run does exercise it: links touched things, and pairs MuJoCo would have sent to the
   // convex collider were skipped.
   EXPECT_GT(without.cylinder_contacts, 100);
