@@ -1,8 +1,5 @@
 #include <zlib.h>
 
-#include <algorithm>
-#include <limits>
-
 #include "bodyfollow/eval/log_format.hpp"
 
 namespace bodyfollow::eval {
@@ -13,16 +10,8 @@ namespace bodyfollow::eval {
 std::uint32_t crc32(std::span<const std::uint8_t> bytes, std::uint32_t crc) {
   // Nothing to add (zlib would answer a null buffer, as an empty span may have, with 0).
   if (bytes.empty()) return crc;
-  uLong value = crc;
-  const std::uint8_t* data = bytes.data();
-  std::size_t left = bytes.size();
-  while (left > 0) {  // zlib takes at most a uInt per call
-    const auto n = static_cast<uInt>(std::min<std::size_t>(left, std::numeric_limits<uInt>::max()));
-    value = ::crc32(value, data, n);
-    data += n;
-    left -= n;
-  }
-  return static_cast<std::uint32_t>(value);
+  // crc32_z takes a size_t length (zlib >= 1.2.9; Debian 12 has 1.2.13).
+  return static_cast<std::uint32_t>(crc32_z(crc, bytes.data(), bytes.size()));
 }
 
 }  // namespace bodyfollow::eval
