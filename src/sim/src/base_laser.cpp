@@ -23,9 +23,7 @@ bool ray_visible(const mjModel& m, int g) {
 BaseLaser::BaseLaser(const mjModel& model, std::string_view link, const LaserConfig& config)
     : body_(require_id(model, mjOBJ_BODY, link)), config_(config) {
   for (int g = 0; g < model.ngeom; ++g) {
-    if (!ray_visible(model, g)) continue;
-    visible_.push_back(g);
-    if (model.geom_type[g] == mjGEOM_HFIELD) has_height_field_ = true;
+    if (ray_visible(model, g)) visible_.push_back(g);
   }
   candidates_.reserve(visible_.size());
 }
@@ -37,8 +35,8 @@ void BaseLaser::select_candidates(const mjModel& model, const mjData& data) {
   candidates_.clear();  // keeps the capacity: no allocation
   for (int g : visible_) {
     const mjtNum bound = model.geom_rbound[g];
-    // MuJoCo gives planes (and only planes) no bounding sphere: keep them.
-    if (bound <= 0.0) {
+    // Planes have no bounding sphere, and a height field's is not relied on: keep them.
+    if (bound <= 0.0 || model.geom_type[g] == mjGEOM_HFIELD) {
       candidates_.push_back(g);
       continue;
     }
@@ -51,21 +49,21 @@ void BaseLaser::select_candidates(const mjModel& model, const mjData& data) {
 
 double BaseLaser::cast(const mjModel& model, const mjData& data, const mjtNum origin[3],
                        const mjtNum direction[3], int& geom) const {
-  if (has_height_field_) {
-    mjtByte groups[mjNGROUP];
-    for (int g = 0; g < mjNGROUP; ++g) groups[g] = g == kRobotGeomGroup ? 0 : 1;
-    return mj_ray(&model, &data, origin, direction, groups, 1, -1, &geom);
-  }
   // mj_ray's loop over the candidates: the nearest non-negative distance, the first geom on a
-  // tie; meshes by their own test.
+  // tie; meshes and height fields by their own tests, as mj_ray dispatches them.
   double nearest = -1.0;
   geom = -1;
   for (int g : candidates_) {
     const int type = model.geom_type[g];
-    const double d = type == mjGEOM_MESH
-                         ? mj_rayMesh(&model, &data, g, origin, direction)
-                         : mju_rayGeom(data.geom_xpos + 3 * g, data.geom_xmat + 9 * g,
-                                       model.geom_size + 3 * g, origin, direction, type);
+    double d = 0.0;
+    if (type == mjGEOM_MESH) {
+      d = mj_rayMesh(&model, &data, g, origin, direction);
+    } else if (type == mjGEOM_HFIELD) {
+      d = mj_rayHfield(&model, &data, g, origin, direction);
+    } else {
+      d = mju_rayGeom(data.geom_xpos + 3 * g, data.geom_xmat + 9 * g, model.geom_size + 3 * g,
+                      origin, direction, type);
+    }
     if (d >= 0.0 && (d < nearest || nearest < 0.0)) {
       nearest = d;
       geom = g;

@@ -7,8 +7,7 @@
 // tests, the same tie rule), but a scan first keeps only the geoms whose bounding sphere
 // crosses the scan plane: mj_ray would test every geom of the scene against every one of the
 // 541 rays, and most of them (the robot's, objects on tables, shelf boards above the plane)
-// can never be hit by a ray in it. A scene with a height field (which needs mj_ray's own
-// test) is scanned with mj_ray itself.
+// can never be hit by a ray in it.
 #include <random>
 #include <string_view>
 #include <vector>
@@ -44,7 +43,6 @@ class BaseLaser {
   LaserConfig config_;
   std::vector<int> visible_;     // geoms mj_ray would test with our group filter, model order
   std::vector<int> candidates_;  // this scan's subset of visible_ (capacity reserved)
-  bool has_height_field_ = false;
 };
 
 }  // namespace bodyfollow::sim
