@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -32,10 +33,11 @@ struct Outcome {
 // move the body to `goal` among `furniture`, while the robot stays where it is. Each tick
 // `on(input, body)` says whether the watched action is on, and `report(on, safety)` fills the
 // safety report the participant sees.
-template <class On, class Report>
-Outcome run_against_a_still_robot(std::uint64_t seed, core::ChannelMode mode,
-                                  const std::array<double, 3>& goal,
-                                  std::vector<Footprint> furniture, On on, Report report) {
+// `move(t, robot)` moves the robot each tick (by itself, whatever the participant does).
+template <class On, class Report, class Move>
+Outcome run_against_a_robot(std::uint64_t seed, core::ChannelMode mode,
+                            const std::array<double, 3>& goal, std::vector<Footprint> furniture,
+                            On on, Report report, Move move) {
   const ParticipantProfile profile = sample_participant_profile(seed);
   HumanRandom rng(seed);
   ParticipantBody body(profile, kController, rng);
@@ -59,10 +61,19 @@ Outcome run_against_a_still_robot(std::uint64_t seed, core::ChannelMode mode,
     was_on = is_on;
     core::SafetyReport safety;
     report(is_on, safety);
+    move(t, robot);
     body.begin_tick(t, robot, &safety, modes, hand);
   }
   out.still_busy = body.busy();
   return out;
+}
+
+template <class On, class Report>
+Outcome run_against_a_still_robot(std::uint64_t seed, core::ChannelMode mode,
+                                  const std::array<double, 3>& goal,
+                                  std::vector<Footprint> furniture, On on, Report report) {
+  return run_against_a_robot(seed, mode, goal, std::move(furniture), on, report,
+                             [](double, core::RobotState&) {});
 }
 
 // A baseline participant asked to drive 1 m straight ahead; the safety report either refuses
@@ -157,6 +168,80 @@ TEST(ParticipantBody, ATurnTheSafetyLayerLetsThroughKeepsGoing) {
     EXPECT_TRUE(free.still_busy) << core::kChannelModeNames[static_cast<std::size_t>(mode)];
     EXPECT_GE(free.onsets, 1) << core::kChannelModeNames[static_cast<std::size_t>(mode)];
   }
+}
+
+TEST(ParticipantBody, ABaseThatMovesWithoutGettingNearerIsGivenUp) {
+  // The base goes 5 cm forward and back every 2 s whatever is pressed, as pushes the safety
+  // layer slows and deflects did beside the wall organizer for 90 s of a Phase II trial.
+  // After 0.3 m of such travel the person stands where the robot is.
+  const auto pressed = [](const core::OperatorInput& input, const ParticipantBody&) {
+    return input.hands[core::index(core::Side::left)].touchpad.pressed;
+  };
+  const auto let_through = [](bool on, core::SafetyReport& safety) {
+    safety.base.requested.vx = on ? kController.base.translation_speed_slow : 0.0;
+    safety.base.commanded.vx = safety.base.requested.vx;
+  };
+  const Outcome wandering =
+      run_against_a_robot(5, core::ChannelMode::baseline, {1.0, 0.0, 0.0}, {}, pressed, let_through,
+                          [](double t, core::RobotState& robot) {
+                            robot.odometry.x = 0.025 * (1.0 - std::cos(3.141592653589793 * t));
+                          });
+  EXPECT_FALSE(wandering.still_busy);
+  // The same drive with a robot that creeps steadily nearer (1 cm/s) goes on.
+  const Outcome creeping =
+      run_against_a_robot(5, core::ChannelMode::baseline, {1.0, 0.0, 0.0}, {}, pressed, let_through,
+                          [](double t, core::RobotState& robot) { robot.odometry.x = 0.01 * t; });
+  EXPECT_TRUE(creeping.still_busy);
+}
+
+// A coupled-control participant asked to raise the torso by `raise` (the hand's comfortable
+// band that much higher), by holding the hand above the region's top (eq. 6), while the robot
+// stays where it is. How long the lift push lasted, and whether the body was still busy.
+struct LiftOutcome {
+  double pushed_s = 0.0;
+  bool still_busy = false;
+};
+
+LiftOutcome lift_against_a_still_robot(double raise) {
+  const std::uint64_t seed = 11;
+  const ParticipantProfile profile = sample_participant_profile(seed);
+  HumanRandom rng(seed);
+  ParticipantBody body(profile, kController, rng);
+  ParticipantHand hand(profile, rng);
+  hand.set_side(core::Side::right);
+  const core::ChannelModes modes = core::all_channels(core::ChannelMode::coupled);
+  core::RobotState robot;
+  robot.torso = 0.15;
+  HeadNoise noise(profile, seed);
+  core::SafetyReport safety;
+  body.begin_tick(0.0, robot, &safety, modes, hand);
+  body.raise_for(ParticipantBody::hand_high(robot.torso) + raise);
+  LiftOutcome out;
+  for (int k = 1; k < 6000; ++k) {
+    const double t = 0.01 * k;
+    core::OperatorInput input;
+    body.write(t, input, noise);
+    hand.write(t, robot, {}, input.hands[core::index(core::Side::right)]);
+    body.begin_tick(t, robot, &safety, modes, hand);
+    if (body.motion() == "lift_push") out.pushed_s += 0.01;
+  }
+  out.still_busy = body.busy();
+  return out;
+}
+
+TEST(ParticipantBody, AShortCoupledTorsoRaiseIsPushedUntilTheTorsoIsSeenToRise) {
+  // 4 cm is less than the torso coasts after the hand is let go (the reaction and the hand's
+  // return at v_T): before, that push was let go in the tick it began, the hand never left
+  // the region and the torso never rose (the held bottle then met the shelf board's edge).
+  // The robot here does not rise at all, so the person keeps pushing for their patience.
+  const LiftOutcome short_raise = lift_against_a_still_robot(0.04);
+  EXPECT_GE(short_raise.pushed_s, 2.5);
+  EXPECT_FALSE(short_raise.still_busy);  // and then lets go: not forever
+  // A long raise that never comes is let go after the same patience.
+  const LiftOutcome long_raise = lift_against_a_still_robot(0.15);
+  EXPECT_GE(long_raise.pushed_s, 2.5);
+  EXPECT_LE(long_raise.pushed_s, 5.0);
+  EXPECT_FALSE(long_raise.still_busy);
 }
 
 }  // namespace

@@ -78,6 +78,9 @@ constexpr double kArrive = 0.02;       // m: a waypoint is reached
 // backing off) is left from this close once two corrections have not got nearer; the
 // tracking IK can stop a centimetre or two short near the arm's limits.
 constexpr double kLoose = 0.05;
+// m: after every correction the hand is still this far from a waypoint: the arm is stuck, not
+// short of reach (near the edge of the workspace it stops a centimetre or two short).
+constexpr double kArmStuck = 0.10;
 // The cloth's pinch grasp (docs/simulation.md, "Cloth: the pinch grasp"): the hand points
 // straight down and closes across the cloth's near edge on its middle particle.
 constexpr double kClothEdge = 0.12;      // m from the cloth's centre to its edge particles
@@ -159,6 +162,7 @@ struct SimulatedParticipant::State {
     step_started = t;
     corrections = 0;
     waypoint_set = false;
+    rehomed = false;
     place_planned = false;
     upright_dropped = false;
   }
@@ -180,6 +184,8 @@ struct SimulatedParticipant::State {
   double ready_at = 0.0;  // s: the reaction to the last event is over
   int corrections = 0;
   int body_retries = 0;
+  bool rehomed = false;  // this waypoint: the stuck arm was sent home and taken again
+  bool retake = false;   // ... and is still to be taken again (the grip pressed)
   bool waypoint_set = false;
   bool place_planned = false;  // stow: the place and its stand are chosen
   bool started = false;
@@ -282,6 +288,7 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
     s.body.start(pose, t);
   };
 
+  const bool holding = s.step >= Step::lift && s.step <= Step::lower;
   // A waypoint of the hand: reached, or re-aimed, or (unreachable from here) the body moves.
   const auto hand_to = [&](const core::Vec3& p_W, const core::Vec3& a_W, Step next,
                            const Aim& aim = {}) {
@@ -291,6 +298,13 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
                                     Eigen::Vector3d(-a_W.y, a_W.x, 0.0))
                                        .normalized();
     const Corridor corridor{core::to_vec3(across), aim.corridor};
+    if (s.retake) {  // sent home: take the arm again first
+      if (!s.hand.active()) {
+        if (!s.hand.pressing(t)) s.hand.press_grip(t);
+        return;
+      }
+      s.retake = false;
+    }
     if (!s.waypoint_set) {
       s.hand.reach(goal, t, robot, aim.pace, corridor);
       s.waypoint_set = true;
@@ -309,6 +323,16 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
     } else if (s.corrections < kMaxCorrections) {
       ++s.corrections;
       s.hand.reach(goal, t + s.profile.correction_latency_s, robot, aim.pace, corridor);
+    } else if (!s.rehomed && !holding && error > kArmStuck) {
+      // The arm has not followed the hand at all: the IK is caught in a posture it cannot
+      // leave toward this pose (the hand pointing down, from an arm folded another way).
+      // Home it, take it again and aim anew from there, as an operator resets a tangled arm.
+      s.rehomed = true;
+      s.retake = true;
+      s.hand.press_menu(t);
+      s.ready_at = t + kHomeWait;
+      s.corrections = 0;
+      s.waypoint_set = false;
     } else if (s.body_retries < kMaxBodyRetries) {
       // Out of reach from here: step the body toward the waypoint, then aim again.
       ++s.body_retries;
@@ -321,7 +345,7 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
     }
   };
 
-  s.body.set_carrying(s.step >= Step::lift && s.step <= Step::lower);
+  s.body.set_carrying(holding);
   s.body.begin_tick(t, robot, view.safety, s.action.modes, s.hand);
   if (t >= s.ready_at && !s.body.busy()) {
     switch (s.step) {

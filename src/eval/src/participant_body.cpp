@@ -28,6 +28,16 @@ constexpr double kPullIn = 0.15;  // m: at most this far in at a time (a held ob
 // m higher a push goes after an elbow alert ended the last one, and per refused forward push.
 constexpr double kRaiseAfterBlock = 0.07;
 constexpr int kMaxRefusals = 3;  // per body move: refused drives, refused turns, blocked pushes
+// A body move whose base has travelled kFruitlessTravel without coming kHeadway nearer its
+// stand is given up, and the person works from where the robot stands: drives and pushes that
+// the safety layer slows and deflects near furniture could otherwise undo each other for
+// minutes (in the seed-1 Phase II run alone, participant 3 pushed the base back and forth by
+// 0.1 m beside the wall organizer for 90 s with the bottle in hand; with the rule they stood
+// there and placed it). A robot that is only slow, or held, travels little and is not given
+// up on this way; nor is a detour or a turn on the spot.
+constexpr double kHeadway = 0.02;          // m
+constexpr double kFruitlessTravel = 0.30;  // m
+
 constexpr double kRefusedShare = 0.1;  // of the asked velocity: below it the base is held
 constexpr double kHalfLength = 0.3585, kHalfWidth = 0.2485;  // safety.base footprint
 // m from the base centre to any furniture for a turn at a useful speed: the corners (0.44 m)
@@ -42,6 +52,11 @@ constexpr double kRoomierBy = 0.1;
 constexpr double kTorsoReference = 0.15;
 constexpr double kHandLow = 0.55, kHandHigh = 0.90;
 constexpr double kReturnTime = 0.6;  // s: the hand comes back below the region's top
+// m: the torso is seen to rise (a lift push is let go early only once it has), and s after
+// which a push under which it has not risen that much is let go anyway (the torso at a limit
+// or held).
+constexpr double kSeenToRise = 0.005;
+constexpr double kLiftPatience = 3.0;
 constexpr double kFaceTheWay = 0.4;  // m: a goal this far (mostly behind) is driven to facing it
 // The camera looks this far below the headset's gaze (head.pitch_offset): a person looks at
 // the object on the display, so the headset points that much above it.
@@ -179,6 +194,7 @@ std::pair<std::array<double, 3>, int> ParticipantBody::best_place_stand(const Ob
 
 void ParticipantBody::start(const std::array<double, 3>& pose, double t) {
   goal_ = pose;
+  reset_headway();
   blocked_pushes_ = 0;
   refused_drives_ = 0;
   refused_turns_ = 0;
@@ -208,6 +224,7 @@ void ParticipantBody::nudge_toward(const core::Vec3& goal_B, const core::RobotSt
   const double c = std::cos(robot.odometry.yaw), s = std::sin(robot.odometry.yaw);
   goal_ = std::array<double, 3>{robot.odometry.x + dx * c - dy * s,
                                 robot.odometry.y + dx * s + dy * c, robot.odometry.yaw};
+  reset_headway();
   detour_.reset();
   heading_.reset();
   motion_ = Motion::none;
@@ -245,6 +262,13 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
   modes_ = modes;
   if (safety != nullptr) see_safety(t, *safety, hand);
   if (!busy() && torso_goal_ < 0.0) return;
+  if (goal_ && !making_headway(robot.odometry)) {
+    // Moving without getting nearer: stand here; the task plan reaches from here or moves
+    // the body again. A pushing hand comes back in.
+    stand_here();
+    if (motion_ == Motion::push) end_push(t, robot, hand, rest_B_);
+    if (!busy()) return;
+  }
   const std::array<double, 3> goal =
       detour_ ? *detour_
               : goal_.value_or(
@@ -301,7 +325,16 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
       const double d = torso_goal_ - robot.torso;
       // Let go early enough that the torso stops near its goal: it keeps rising until the
       // hand is back below the region's top (about the reaction and the return movement).
-      if (d < 0.01 + controller_.torso.speed * (reaction + kReturnTime)) {
+      // But only once it is seen to rise: for a raise shorter than that coast the person
+      // still pushes, briefly (before, raises of 3-7 cm were let go before the hand had
+      // left the region, and the torso never moved).
+      if (robot.torso > lift_top_ + kSeenToRise) {
+        lift_top_ = robot.torso;
+        lift_rose_at_ = t;
+      }
+      const bool risen = lift_top_ > lift_from_;
+      const bool stuck = t - lift_rose_at_ > kLiftPatience;
+      if ((risen && d < 0.01 + controller_.torso.speed * (reaction + kReturnTime)) || stuck) {
         hand.reach(rest_B_, t + sample_simple_reaction_s(profile_, rng_), robot);
         end_torso_motion(t);
       }
@@ -358,6 +391,8 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
         return;
       }
       rest_B_ = robot.arms[core::index(hand.side())].X_B_EE;
+      lift_from_ = lift_top_ = robot.torso;
+      lift_rose_at_ = t;
       core::Pose push = rest_B_;
       push.p.z = controller_.manipulation_coupling.z_max + kPushBeyond;
       hand.reach(push, t, robot);
@@ -555,6 +590,27 @@ void ParticipantBody::step_into_room(double t, const core::RobotState& robot,
     return;
   }
   stand_here();  // nowhere roomier
+}
+
+bool ParticipantBody::making_headway(const core::BaseOdometry& base) {
+  const std::array<double, 3>& g = *goal_;
+  const double gap = std::hypot(g[0] - base.x, g[1] - base.y);
+  // A detour leads away from the stand on purpose; turning on the spot travels nowhere.
+  if (last_odometry_ && !detour_) {
+    travelled_ += std::hypot(base.x - last_odometry_->x, base.y - last_odometry_->y);
+  }
+  last_odometry_ = base;
+  if (gap < closest_ - kHeadway) {
+    closest_ = gap;
+    travelled_ = 0.0;
+  }
+  return travelled_ < kFruitlessTravel;
+}
+
+void ParticipantBody::reset_headway() {
+  closest_ = std::numeric_limits<double>::infinity();
+  travelled_ = 0.0;
+  last_odometry_.reset();
 }
 
 void ParticipantBody::stand_here() {

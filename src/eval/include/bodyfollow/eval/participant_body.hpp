@@ -94,6 +94,10 @@ class ParticipantBody {
   // Give up this body move where the robot is; the task plan reaches from here or moves the
   // body again.
   void stand_here();
+  // Whether the base is still coming nearer its stand (false: it has travelled
+  // kFruitlessTravel since it last did); reset_headway() at a new stand.
+  [[nodiscard]] bool making_headway(const core::BaseOdometry& base);
+  void reset_headway();
   // m from (x, y) to the nearest furniture footprint.
   [[nodiscard]] double clearance(double x, double y) const;
   [[nodiscard]] bool rotation_free(double x, double y) const;
@@ -129,6 +133,12 @@ class ParticipantBody {
   double push_sign_ = 0.0;
   double turn_sign_ = 0.0;
   double tilt_sign_ = 0.0;
+  double closest_ = 0.0;    // the base's nearest approach to its stand (this body move)
+  double travelled_ = 0.0;  // m the base travelled since it last came kHeadway nearer
+  std::optional<core::BaseOdometry> last_odometry_;
+  double lift_from_ = 0.0;     // the torso when the lift push began
+  double lift_top_ = 0.0;      // the highest it has been seen since, in kSeenToRise steps
+  double lift_rose_at_ = 0.0;  // s: when it was last seen to rise (or the push began)
   double ready_at_ = 0.0;
   PadPress left_pad_{}, right_pad_{};
   HeadTurn head_{};
