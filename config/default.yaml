@@ -77,6 +77,14 @@ controller:
     # number, s, 0.5 .. 120.0
     home_timeout: 10.0
 
+    # Homing is one synchronised joint-space move, as play_motion interpolates: every joint along
+    # the straight line to home, the one that needs longest at this fraction of its velocity limit
+    # (safety.joints.arm_velocity). Chosen: the simulated arm's servos follow a target moving at 0.4
+    # of the URDF limits; at 1 the shoulder lagged at half its limit and the joints fell out of
+    # step.
+    # number, 0.05 .. 1.0
+    home_speed: 0.4
+
   # Torso steps (baseline) and speed v_T (eqs. 2, 4, 6).
   torso:
     # Torso speed v_T of eqs. 2, 4 and 6 (the paper gives no number; TIAGo's torso_lift_joint

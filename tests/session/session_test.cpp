@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "allocation_counter.hpp"
+#include "bodyfollow/core/arm_config.hpp"
 #include "bodyfollow/core/eigen_conversions.hpp"
 #include "session_rig.hpp"
 
@@ -72,6 +73,53 @@ TEST(Session, AnActiveArmFollowsItsControllerDisplacement) {
   EXPECT_NEAR(end.y() - start.y(), 0.0, 0.01);
   EXPECT_NEAR(end.z() - start.z(), 0.05, 0.01);
   EXPECT_EQ(rig.loop->last().ik[kRight].status, kinematics::IkStatus::solved);
+}
+
+TEST(Session, HomingMovesEveryJointAlongOneStraightLineToHome) {
+  // As play_motion interpolates a home motion: at every tick each joint has come the same
+  // fraction of its way home. Sent home in one step (before), each joint went at its own
+  // limit, the quick ones ahead, and the hand swung 0.12 m forward off the joint-space line
+  // into a bottle it had just placed on a shelf.
+  SessionRig rig;
+  core::OperatorInput input = steady_operator();
+  hold(*rig.loop, input, 0.3);
+  input.hands[kRight].grip = true;
+  hold(*rig.loop, input, 0.05);
+  input.hands[kRight].grip = false;
+  // The hand 20 cm forward and 15 cm up: away from home in most joints.
+  const core::Vec3 c0 = input.hands[kRight].X_O_C.p;
+  for (int k = 1; k <= 150; ++k) {
+    input.hands[kRight].X_O_C.p = {c0.x + 0.2 * k / 150.0, c0.y, c0.z + 0.15 * k / 150.0};
+    (void)rig.loop->tick(input, core::Perception{});
+  }
+  hold(*rig.loop, input, 1.0);
+  const core::ArmJoints home = core::ArmConfig{}.home;
+  core::ArmJoints start{};
+  const auto measured_arm = [&] { return rig.loop->observe().arms[kRight].q; };
+  start = measured_arm();
+  input.hands[kRight].menu = true;
+  hold(*rig.loop, input, 0.05);
+  input.hands[kRight].menu = false;
+  double worst_spread = 0.0;
+  int far_joints = 0;
+  for (int k = 0; k < 300; ++k) {
+    (void)rig.loop->tick(input, core::Perception{});
+    const core::ArmJoints q = measured_arm();
+    double lo = 1.0, hi = 0.0;
+    far_joints = 0;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const double way = home[i] - start[i];
+      if (std::abs(way) < 0.2) continue;  // progress of a short way is mostly rounding
+      ++far_joints;
+      const double progress = (q[i] - start[i]) / way;
+      lo = std::min(lo, progress);
+      hi = std::max(hi, progress);
+    }
+    worst_spread = std::max(worst_spread, hi - lo);
+  }
+  EXPECT_GE(far_joints, 3);
+  EXPECT_LT(worst_spread, 0.1);  // the servos lag a little (0.07); sent in one step: 0.83
+  EXPECT_LT(max_joint_change(measured_arm(), home), 0.03);  // and it gets there
 }
 
 TEST(Session, OneSeedGivesOneTrajectory) {

@@ -1,5 +1,8 @@
 #include "bodyfollow/session/session.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace bodyfollow::session {
 
 Session::Session(const config::AppConfig& config, const kinematics::RobotModel& model,
@@ -9,7 +12,9 @@ Session::Session(const config::AppConfig& config, const kinematics::RobotModel& 
       controller_(config.controller),
       safety_(config.safety),
       reader_(model),
-      ik_{ArmIk(model, core::Side::left, config.ik), ArmIk(model, core::Side::right, config.ik)} {}
+      ik_{ArmIk(model, core::Side::left, config.ik), ArmIk(model, core::Side::right, config.ik)},
+      arm_velocity_(config.safety.joints.arm_velocity),
+      home_speed_(config.controller.arms.home_speed) {}
 
 const core::RobotState& Session::observe() {
   port_.read_joint_states(joints_);
@@ -48,7 +53,20 @@ void Session::update_arm_targets(const core::Commands& commands, double dt) {
         target = last_.robot.arms[s].q;
       }
     } else if (commands.targets_valid && arm.mode == core::ArmMode::homing) {
-      target = arm.q_home;
+      // One synchronised joint-space move, as PAL's play_motion interpolates its home motion:
+      // every joint along the straight line to home, the one that needs longest at
+      // arms.home_speed of its velocity limit. Sent home in one step, each joint went as fast
+      // as its servo could and the early ones swung the hand off that line (0.12 m forward,
+      // into a bottle just placed on a shelf).
+      double fraction = 1.0;
+      for (std::size_t i = 0; i < core::kArmJointCount; ++i) {
+        const double remaining = std::abs(arm.q_home[i] - target[i]);
+        const double step = home_speed_ * arm_velocity_[i] * dt;
+        if (remaining > step) fraction = std::min(fraction, step / remaining);
+      }
+      for (std::size_t i = 0; i < core::kArmJointCount; ++i) {
+        target[i] += fraction * (arm.q_home[i] - target[i]);
+      }
     }
     was_active_[s] = active;
   }

@@ -13,6 +13,7 @@ struct ArmConfig {
   ArmJoints home{-1.1, 1.4679, 2.714, 1.7095, -1.5708, 1.3898, 0.0};
   double home_tolerance = 0.02;
   double home_timeout = 10.0;
+  double home_speed = 0.4;
   friend bool operator==(const ArmConfig&, const ArmConfig&) = default;
 
   template <class V>
@@ -38,6 +39,12 @@ struct ArmConfig {
     v.number("home_timeout", home_timeout, "s", 0.5, 120.0,
              "Homing ends (arm paused, reported) after this long even if not home (PAL's home "
              "motion takes 4.5 s; not in the paper).");
+    v.number("home_speed", home_speed, "", 0.05, 1.0,
+             "Homing is one synchronised joint-space move, as play_motion interpolates: every "
+             "joint along the straight line to home, the one that needs longest at this "
+             "fraction of its velocity limit (safety.joints.arm_velocity). Chosen: the "
+             "simulated arm's servos follow a target moving at 0.4 of the URDF limits; at 1 "
+             "the shoulder lagged at half its limit and the joints fell out of step.");
   }
 };
 

@@ -20,8 +20,9 @@ struct PortCommands {
   friend bool operator==(const PortCommands&, const PortCommands&) = default;
 };
 
-// Arm joint targets of one tick: active -> the IK solution; homing -> the home joints (the
-// port moves there within the velocity limits); paused -> `held` (the last targets sent).
+// Arm joint targets of one tick: active -> the IK solution; homing -> one tick further along
+// the straight joint-space line to the home joints, at the pace of the joint that needs
+// longest (arms.home_speed; Session::update_arm_targets); paused -> `held` (the last targets sent).
 struct ArmTargets {
   std::array<core::ArmJoints, core::kSideCount> q{};
 };

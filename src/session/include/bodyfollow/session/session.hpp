@@ -83,6 +83,8 @@ class Session {
   core::SafetyLayer safety_;
   RobotReader reader_;
   std::array<ArmIk, core::kSideCount> ik_;
+  core::ArmJoints arm_velocity_;  // rad/s: safety.joints.arm_velocity
+  double home_speed_;             // homing's pace: this fraction of arm_velocity_
   core::JointStates joints_;
   core::BaseOdometryState odometry_;
   core::RobotState observed_;
