@@ -94,7 +94,7 @@ TEST(ControllerConfig, EveryFieldIsDescribed) {
   FieldCollector fields;
   c.describe(fields);
   EXPECT_TRUE(fields.problems.empty()) << fields.problems.front();
-  EXPECT_EQ(fields.names.size(), 9u + 6u + 6u + 4u + 4u + 2u + 4u + 8u + 4u + 3u);
+  EXPECT_EQ(fields.names.size(), 9u + 7u + 6u + 4u + 4u + 2u + 4u + 8u + 4u + 3u);
 }
 
 }  // namespace
