@@ -39,6 +39,24 @@ core::OperatorInput steady_operator() {
   return input;
 }
 
+// The right arm taken (a grip press after 0.3 s of rest).
+void activate_right_arm(Session& loop, core::OperatorInput& input) {
+  hold(loop, input, 0.3);
+  input.hands[kRight].grip = true;
+  hold(loop, input, 0.05);
+  input.hands[kRight].grip = false;
+}
+
+// The right controller moved by (dx, 0, dz) at a steady pace over `ticks` ticks.
+void move_right_controller(Session& loop, core::OperatorInput& input, double dx, double dz,
+                           int ticks) {
+  const core::Vec3 c0 = input.hands[kRight].X_O_C.p;
+  for (int k = 1; k <= ticks; ++k) {
+    input.hands[kRight].X_O_C.p = {c0.x + dx * k / ticks, c0.y, c0.z + dz * k / ticks};
+    (void)loop.tick(input, core::Perception{});
+  }
+}
+
 TEST(Session, ActivatingAnArmDoesNotMoveIt) {
   SessionRig rig;
   core::OperatorInput input = steady_operator();
@@ -55,18 +73,11 @@ TEST(Session, ActivatingAnArmDoesNotMoveIt) {
 TEST(Session, AnActiveArmFollowsItsControllerDisplacement) {
   SessionRig rig;
   core::OperatorInput input = steady_operator();
-  hold(*rig.loop, input, 0.3);
-  input.hands[kRight].grip = true;
-  hold(*rig.loop, input, 0.05);
-  input.hands[kRight].grip = false;
+  activate_right_arm(*rig.loop, input);
   hold(*rig.loop, input, 0.2);
   const Eigen::Vector3d start = core::to_eigen(rig.loop->observe().arms[kRight].X_B_EE.p);
   // 10 cm forward and 5 cm up over one second, then hold.
-  const core::Vec3 c0 = input.hands[kRight].X_O_C.p;
-  for (int k = 1; k <= 100; ++k) {
-    input.hands[kRight].X_O_C.p = {c0.x + 0.1 * k / 100.0, c0.y, c0.z + 0.05 * k / 100.0};
-    (void)rig.loop->tick(input, core::Perception{});
-  }
+  move_right_controller(*rig.loop, input, 0.1, 0.05, 100);
   hold(*rig.loop, input, 1.5);
   const Eigen::Vector3d end = core::to_eigen(rig.loop->observe().arms[kRight].X_B_EE.p);
   EXPECT_NEAR(end.x() - start.x(), 0.10, 0.01);
@@ -82,16 +93,9 @@ TEST(Session, HomingMovesEveryJointAlongOneStraightLineToHome) {
   // into a bottle it had just placed on a shelf.
   SessionRig rig;
   core::OperatorInput input = steady_operator();
-  hold(*rig.loop, input, 0.3);
-  input.hands[kRight].grip = true;
-  hold(*rig.loop, input, 0.05);
-  input.hands[kRight].grip = false;
+  activate_right_arm(*rig.loop, input);
   // The hand 20 cm forward and 15 cm up: away from home in most joints.
-  const core::Vec3 c0 = input.hands[kRight].X_O_C.p;
-  for (int k = 1; k <= 150; ++k) {
-    input.hands[kRight].X_O_C.p = {c0.x + 0.2 * k / 150.0, c0.y, c0.z + 0.15 * k / 150.0};
-    (void)rig.loop->tick(input, core::Perception{});
-  }
+  move_right_controller(*rig.loop, input, 0.2, 0.15, 150);
   hold(*rig.loop, input, 1.0);
   const core::ArmJoints home = core::ArmConfig{}.home;
   core::ArmJoints start{};
