@@ -2,6 +2,7 @@
 // toward laser obstacles (other directions free), caps, and the world-validity hold.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -138,6 +139,28 @@ TEST(SafetyBaseDamping, SlidingAlongAWallAtTheSlowDistanceIsNotDamped) {
   c.rig.laser = wall_ahead(0.3);
   const BaseTwist out = c.run({0.0, 0.1, 0.0});
   EXPECT_EQ(out.vy, 0.1);  // the wall's oblique points are shadowed by its nearest ones
+}
+
+// The shadowing search starts at each point's neighbours in the scan (for speed) but must find
+// a nearer point of the same surface wherever the scan lists it: here the wall ahead comes
+// farthest points first, with three points of a wall behind the base between each two of its
+// points, so no point of the wall ahead has a nearer one of its own among its list neighbours.
+TEST(SafetyBaseDamping, ShadowingDoesNotDependOnTheScanOrder) {
+  BaseCase c;
+  std::vector<PlanarPoint> ahead = wall_ahead(0.3);
+  std::stable_sort(ahead.begin(), ahead.end(), [](const PlanarPoint& a, const PlanarPoint& b) {
+    return std::abs(a.y) > std::abs(b.y);
+  });
+  int behind = 0;
+  for (const PlanarPoint& p : ahead) {
+    c.rig.laser.push_back(p);
+    for (int k = 0; k < 3; ++k, ++behind) {
+      c.rig.laser.push_back({-kBase.half_length - 0.45, -0.2 + 0.4 * behind / 62.0});
+    }
+  }
+  EXPECT_EQ(c.run({0.0, 0.1, 0.0}).vy, 0.1);
+  const double share = (0.3 - kBase.stop_distance) / (kBase.slow_distance - kBase.stop_distance);
+  EXPECT_NEAR(c.run({0.1, 0.0, 0.0}).vx, 0.1 * share, 1e-12);
 }
 
 TEST(SafetyBaseDamping, SpeedsAreCappedAtTheBaseLimits) {

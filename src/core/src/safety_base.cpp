@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 #include "safety_geometry.hpp"
@@ -35,6 +36,29 @@ double unblocked(double x, bool positive_blocked, bool negative_blocked, bool& b
 // Rate at which rotation wz = 1 moves footprint point q toward direction n.
 double sweep(const LaserCandidate& c) {
   return -c.q.y * c.toward.x + c.q.x * c.toward.y;
+}
+
+// A point is shadowed when a nearer point (smaller clearance) lies within `radius` of it. The
+// points come in scan order, so a surface's points are neighbours: the search runs outward
+// from each point and stops at the first shadowing one, which for most points is a few places
+// away. Only a surface's nearest points search the whole scan (the same answer as comparing
+// every pair, at a fraction of the cost near furniture, where hundreds of points are near).
+void mark_shadowed(std::span<LaserCandidate> near, double radius) noexcept {
+  const double r2 = radius * radius;
+  const auto n = static_cast<std::ptrdiff_t>(near.size());
+  const auto shadows = [&](const LaserCandidate& a, std::ptrdiff_t j) {
+    const LaserCandidate& b = near[static_cast<std::size_t>(j)];
+    const double dx = a.p.x - b.p.x;
+    const double dy = a.p.y - b.p.y;
+    return b.clearance < a.clearance && dx * dx + dy * dy < r2;
+  };
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    LaserCandidate& a = near[static_cast<std::size_t>(i)];
+    for (std::ptrdiff_t d = 1; d < n && !a.shadowed; ++d) {
+      if (i - d < 0 && i + d >= n) break;
+      a.shadowed = (i - d >= 0 && shadows(a, i - d)) || (i + d < n && shadows(a, i + d));
+    }
+  }
 }
 
 }  // namespace
@@ -105,17 +129,7 @@ BaseTwist filter_base(const BaseSafetyConfig& config, const SafetyWorld& world,
   }
 
   // Each surface's nearest points constrain; the rest of a surface is shadowed by them.
-  const double r2 = config.surface_radius * config.surface_radius;
-  for (LaserCandidate& a : near) {
-    for (const LaserCandidate& b : near) {
-      const double dx = a.p.x - b.p.x;
-      const double dy = a.p.y - b.p.y;
-      if (b.clearance < a.clearance && dx * dx + dy * dy < r2) {
-        a.shadowed = true;
-        break;
-      }
-    }
-  }
+  mark_shadowed(near, config.surface_radius);
 
   // Rotation: the smallest share over the points the requested rotation sweeps toward.
   double rotation_share = 1.0;
