@@ -6,7 +6,8 @@
 //   trial_trace <task> <interface> <seed> [period_s [participant_seed]]
 //   e.g. trial_trace organizing coupled 3
 // BODYFOLLOW_TRACE_CONTACTS=<step> (e.g. grasp, back_off) also prints the object's contacts
-// during that step of the participant's plan.
+// during that step of the participant's plan; BODYFOLLOW_TRACE_OBJECT=<name> those of another
+// object instead (bottle_2 while the arm goes home from the cloth).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -56,7 +57,9 @@ void print_contacts(bodyfollow::eval::TrialLoop& loop, double t) {
   const auto& plan = loop.participant().plan();
   const std::size_t i = std::min(loop.participant().current(), plan.size() - 1);
   // A cloth is many bodies (cloth_B0_0, ...): every body named after the object is its.
-  const std::string object = plan[i].object;
+  // BODYFOLLOW_TRACE_OBJECT names another object to watch (one the arm may hit on the way).
+  const char* watched = std::getenv("BODYFOLLOW_TRACE_OBJECT");
+  const std::string object = watched != nullptr ? std::string(watched) : plan[i].object;
   const auto is_object = [&](int b) {
     const char* n = mj_id2name(&m, mjOBJ_BODY, b);
     return n != nullptr && std::string_view(n).substr(0, object.size()) == object;

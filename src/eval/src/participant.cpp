@@ -42,13 +42,14 @@ enum class Step : std::uint8_t {
   open,
   back_off,
   withdraw,
+  fold,
   home,
   next,
 };
-constexpr std::array<std::string_view, 19> kStepNames{
+constexpr std::array<std::string_view, 20> kStepNames{
     "look",  "activate", "go_to_object", "ready", "pre_grasp",    "line_up", "grasp",
     "close", "lift",     "pull_back",    "stow",  "go_to_target", "insert",  "lower",
-    "open",  "back_off", "withdraw",     "home",  "next"};
+    "open",  "back_off", "withdraw",     "fold",  "home",         "next"};
 
 // Plan geometry (where a person puts the hand relative to the object), not human parameters.
 constexpr double kGraspHeight = 0.10;       // m above the object's bottom
@@ -188,7 +189,10 @@ struct SimulatedParticipant::State {
   bool rehomed = false;  // this waypoint: the stuck arm was sent home and taken again
   bool retake = false;   // ... and is still to be taken again (the grip pressed)
   bool waypoint_set = false;
-  bool place_planned = false;  // stow: the place and its stand are chosen
+  bool place_planned = false;          // stow: the place and its stand are chosen
+  std::array<core::Vec3, 2> home_B{};  // the homed grasp frames, B, torso at 0
+  core::Vec3 fold_W{};                 // fold: the homed grasp frame now, W
+  bool home_known = false;
   bool started = false;
   core::Side side = core::Side::right;
   // Lower: the turn of the hand (B) that sets the held bottle upright, and whether it was left
@@ -220,6 +224,11 @@ SimulatedParticipant::SimulatedParticipant(std::vector<ObjectTask> plan,
 }
 
 SimulatedParticipant::~SimulatedParticipant() = default;
+
+void SimulatedParticipant::set_home_hands(const std::array<core::Vec3, 2>& p_B_at_torso_0) {
+  s_->home_B = p_B_at_torso_0;
+  s_->home_known = true;
+}
 
 void SimulatedParticipant::set_furniture(std::vector<Footprint> furniture) {
   s_->furniture = std::move(furniture);
@@ -543,9 +552,24 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
       case Step::withdraw:
         hand_to({s.place_W.x - kWithdraw * s.place_approach.x,
                  s.place_W.y - kWithdraw * s.place_approach.y, s.place_W.z + kReleaseLift},
-                s.place_approach, Step::home,
+                s.place_approach, s.home_known ? Step::fold : Step::home,
                 {.best_effort = true, .loose = kLoose, .skippable = pinch});
         break;
+      case Step::fold: {
+        // The hand back in front of the body where the arm rests before the menu press: the
+        // robot's homing goes the straight way in joint space, which from a hand stretched
+        // over a table swept the arm down onto it (traced: the homing arm stuck on the low
+        // table beside bottle_2, pressing the robot round until the bottle fell). From near
+        // its rest the arm has little left to fold.
+        if (!s.waypoint_set) {
+          const core::Vec3& h = s.home_B[core::index(s.side)];
+          const double c = std::cos(base.yaw), sn = std::sin(base.yaw);
+          s.fold_W = {base.x + c * h.x - sn * h.y, base.y + sn * h.x + c * h.y, h.z + robot.torso};
+        }
+        hand_to(s.fold_W, s.place_approach, Step::home,
+                {.best_effort = true, .loose = kLoose, .skippable = true});
+        break;
+      }
       case Step::home:
         if (!s.waypoint_set) {
           s.hand.press_menu(t);

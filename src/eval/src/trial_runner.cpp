@@ -9,6 +9,7 @@
 #include "bodyfollow/eval/session_log.hpp"
 #include "bodyfollow/eval/sim_recording.hpp"
 #include "bodyfollow/eval/trial_runner_loop.hpp"
+#include "bodyfollow/kinematics/named_chains.hpp"
 #include "bodyfollow/sim/safety_world_builder.hpp"
 
 namespace bodyfollow::eval {
@@ -41,6 +42,23 @@ core::ChannelModes interface_modes(const std::string& interface) {
   throw std::runtime_error("unknown interface '" + interface + "' (baseline, coupled or choice)");
 }
 
+// Each arm's grasp frame at the home joints (arms.home), in B with the torso at 0.
+std::array<core::Vec3, 2> home_hands(const kinematics::RobotModel& model,
+                                     const core::ArmJoints& home) {
+  std::array<core::Vec3, 2> out{};
+  for (const core::Side side : {core::Side::left, core::Side::right}) {
+    const kinematics::Chain chain =
+        kinematics::named_chain(model, side == core::Side::left ? "left_body" : "right_body");
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(chain.dof());
+    for (std::size_t j = 0; j < home.size(); ++j) q[static_cast<int>(j) + 1] = home[j];
+    kinematics::Pose X;
+    chain.forward(q, X);
+    const Eigen::Vector3d p = X.translation();
+    out[core::index(side)] = {p.x(), p.y(), p.z()};
+  }
+  return out;
+}
+
 struct TrialLoop::State {
   explicit State(const TrialSpec& s)
       : spec(s),
@@ -60,6 +78,7 @@ struct TrialLoop::State {
         scene_tasks(scene, robot->model()), spec.interface, spec.profile, config.controller,
         session->period(), spec.seed);
     participant->set_furniture(furniture_footprints(scene));
+    participant->set_home_hands(home_hands(model, config.controller.arms.home));
     char name[16];
     std::snprintf(name, sizeof name, "sim-%02d", spec.participant);
     meta = sim_session_meta(scene, config, name, spec.interface, spec.seed);

@@ -56,6 +56,10 @@ class SimulatedParticipant {
 
   // The scene's furniture footprints: where the base can stand and turn.
   void set_furniture(std::vector<Footprint> furniture);
+  // Where each arm's grasp frame goes when sent home (B, with the torso at 0; it rises with
+  // the torso), indexed by core::index(side): a person who has seen the arm go home knows
+  // where it will be.
+  void set_home_hands(const std::array<core::Vec3, 2>& p_B_at_torso_0);
 
   [[nodiscard]] const ParticipantAction& act(const ParticipantView& view);
 
