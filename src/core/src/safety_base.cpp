@@ -54,8 +54,7 @@ void mark_shadowed(std::span<LaserCandidate> near, double radius) noexcept {
   };
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     LaserCandidate& a = near[static_cast<std::size_t>(i)];
-    for (std::ptrdiff_t d = 1; d < n && !a.shadowed; ++d) {
-      if (i - d < 0 && i + d >= n) break;
+    for (std::ptrdiff_t d = 1; !a.shadowed && (i - d >= 0 || i + d < n); ++d) {
       a.shadowed = (i - d >= 0 && shadows(a, i - d)) || (i + d < n && shadows(a, i + d));
     }
   }

@@ -131,6 +131,11 @@ Eigen::Vector3d to_base(const core::BaseOdometry& base, const core::Vec3& p_W) {
   return Eigen::AngleAxisd(-base.yaw, Eigen::Vector3d::UnitZ()) * d;
 }
 
+core::Vec3 to_world(const core::BaseOdometry& base, const Eigen::Vector3d& p_B) {
+  return core::to_vec3(Eigen::Vector3d(base.x, base.y, 0.0) +
+                       Eigen::AngleAxisd(base.yaw, Eigen::Vector3d::UnitZ()) * p_B);
+}
+
 }  // namespace
 
 struct SimulatedParticipant::State {
@@ -189,10 +194,10 @@ struct SimulatedParticipant::State {
   bool rehomed = false;  // this waypoint: the stuck arm was sent home and taken again
   bool retake = false;   // ... and is still to be taken again (the grip pressed)
   bool waypoint_set = false;
-  bool place_planned = false;          // stow: the place and its stand are chosen
-  std::array<core::Vec3, 2> home_B{};  // the homed grasp frames, B, torso at 0
-  core::Vec3 fold_W{};                 // fold: the homed grasp frame now, W
-  bool home_known = false;
+  bool place_planned = false;  // stow: the place and its stand are chosen
+  // The homed grasp frames, B, torso at 0 (none: not given, the arm is homed from the withdraw).
+  std::optional<std::array<core::Vec3, 2>> home_B;
+  core::Vec3 fold_W{};  // fold: the homed grasp frame now, W
   bool started = false;
   core::Side side = core::Side::right;
   // Lower: the turn of the hand (B) that sets the held bottle upright, and whether it was left
@@ -227,7 +232,6 @@ SimulatedParticipant::~SimulatedParticipant() = default;
 
 void SimulatedParticipant::set_home_hands(const std::array<core::Vec3, 2>& p_B_at_torso_0) {
   s_->home_B = p_B_at_torso_0;
-  s_->home_known = true;
 }
 
 void SimulatedParticipant::set_furniture(std::vector<Footprint> furniture) {
@@ -497,10 +501,8 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
                                   std::max(lifted, s.place_W.z + 0.06));
         // 0.5 m ahead: nearer the body at shoulder height the arm folds against its limits.
         const Eigen::Vector3d held(0.50, s.side == core::Side::left ? 0.2 : -0.2, z);
-        const Eigen::Vector3d W = Eigen::Vector3d(base.x, base.y, 0.0) +
-                                  Eigen::AngleAxisd(base.yaw, Eigen::Vector3d::UnitZ()) * held;
         // Held, not placed: a few centimetres off is enough.
-        hand_to(core::to_vec3(W), s.approach, Step::go_to_target,
+        hand_to(to_world(base, held), s.approach, Step::go_to_target,
                 {.best_effort = true, .loose = kLoose});
         if (s.step == Step::go_to_target) start_body(s.stand);
         break;
@@ -552,7 +554,7 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
       case Step::withdraw:
         hand_to({s.place_W.x - kWithdraw * s.place_approach.x,
                  s.place_W.y - kWithdraw * s.place_approach.y, s.place_W.z + kReleaseLift},
-                s.place_approach, s.home_known ? Step::fold : Step::home,
+                s.place_approach, s.home_B ? Step::fold : Step::home,
                 {.best_effort = true, .loose = kLoose, .skippable = pinch});
         break;
       case Step::fold: {
@@ -562,7 +564,9 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
         // table beside bottle_2, pressing the robot round until the bottle fell). From near
         // its rest the arm has little left to fold.
         if (!s.waypoint_set) {
-          const core::Vec3& h = s.home_B[core::index(s.side)];
+          const core::Vec3& h = (*s.home_B)[core::index(s.side)];
+          // (Rotated by hand, not by to_world: the study's tables were measured with this
+          // arithmetic, and to_world's differs in the last bits, which a trial amplifies.)
           const double c = std::cos(base.yaw), sn = std::sin(base.yaw);
           s.fold_W = {base.x + c * h.x - sn * h.y, base.y + sn * h.x + c * h.y, h.z + robot.torso};
         }

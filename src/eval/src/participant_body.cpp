@@ -434,19 +434,18 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
     heading_ = std::atan2(wy, wx);
     return;
   }
-  bool turn =
-      !detour_ && std::abs(e_yaw) > kYawTolerance && !(drive_first_ && distance > kDriveTolerance);
-  if (turn && !rotation_free(robot.odometry.x, robot.odometry.y)) {
-    if (distance > kDriveTolerance && rotation_free(goal[0], goal[1])) {
-      turn = false;  // drive to the open goal first, turn there
-    } else if (const auto open = open_spot(robot.odometry, goal)) {
-      // Step into the open to turn there.
-      detour_ = open;
-      return;
-    } else {
-      turn = true;  // nowhere open nearby: turn here (the safety layer watches the base)
-    }
+  bool turn = !detour_ && std::abs(e_yaw) > kYawTolerance;
+  const bool cramped = turn && !rotation_free(robot.odometry.x, robot.odometry.y);
+  // Drive to the stand first and turn there: when it is open and here is not, or when the
+  // turn was refused here with nowhere roomier near (step_into_room).
+  if (turn && distance > kDriveTolerance &&
+      (drive_first_ || (cramped && rotation_free(goal[0], goal[1])))) {
+    turn = false;
+  } else if (const auto open = cramped ? open_spot(robot.odometry, goal) : std::nullopt) {
+    detour_ = open;  // step into the open to turn there
+    return;
   }
+  // Otherwise, cramped with nowhere open nearby, turn here (the safety layer watches the base).
   if (turn) {
     turn_sign_ = e_yaw > 0.0 ? 1.0 : -1.0;
     if (coupled(modes.base_rotation)) {
