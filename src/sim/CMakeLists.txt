@@ -5,6 +5,7 @@ find_package(ZLIB REQUIRED)
 bodyfollow_module(sim
   SOURCES
     src/base_laser.cpp
+    src/coherent_sort.cpp
     src/contact_prefilter.cpp
     src/gl_context.cpp
     src/head_camera.cpp

@@ -1,5 +1,6 @@
 bodyfollow_test(sim_tests
   SOURCES
+    coherent_sort_test.cpp
     contact_prefilter_test.cpp
     mujoco_errors_test.cpp
     mujoco_robot_test.cpp

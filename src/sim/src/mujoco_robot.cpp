@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "bodyfollow/sim/coherent_sort.hpp"
 #include "bodyfollow/sim/contact_prefilter.hpp"
 #include "bodyfollow/sim/head_camera.hpp"
 #include "bodyfollow/sim/robot_mjcf.hpp"
@@ -38,6 +39,9 @@ MujocoRobot::MujocoRobot(ModelPtr model, const SimConfig& config)
       rng_(config.seed),
       lasers_(make_lasers(*model_, config.lasers)) {
   install_contact_prefilter();
+  // Reads BODYFOLLOW_LIBC_SORT here rather than inside the first step, and, by referring to
+  // it, links the broadphase's sort (coherent_sort.hpp) into every program that steps MuJoCo.
+  (void)coherent_sort_enabled();
   mjModel& m = *model_;
   if (!(config.physics_timestep > 0.0)) {
     throw std::invalid_argument("SimConfig.physics_timestep must be > 0");
