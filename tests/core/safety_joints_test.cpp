@@ -168,6 +168,25 @@ TEST(SafetySingularity, LeavingASingularityIsAllowed) {
   EXPECT_FALSE(c.report.alerts.singular[1]);
 }
 
+TEST(SafetySingularity, AJointSpaceMoveIsNotSlowedNearASingularity) {
+  // Homing through a near-singular posture: the condition number past the halt threshold
+  // and rising along the path, yet the arm moves at its velocity limit.
+  LimitCase c;
+  c.rig.world.arms[1].condition = 35.0;
+  c.rig.proposal.condition_at_target[1] = 36.0;
+  c.rig.proposal.joint_space_move[1] = true;
+  const double q0 = c.rig.proposal.targets.position[kA1];
+  c.target(kA1) = q0 + 1.0;
+  EXPECT_NEAR(c.run().targets.position[kA1] - q0, kJ.arm_velocity[0] * 0.01, 1e-12);
+  EXPECT_EQ(c.report.arms[1].singularity.scale, 1.0);
+  EXPECT_FALSE(c.report.alerts.singular[1]);
+  // The other arm, teleoperated at the same condition numbers, is halted.
+  c.rig.world.arms[0].condition = 35.0;
+  c.rig.proposal.condition_at_target[0] = 36.0;
+  static_cast<void>(c.run());
+  EXPECT_EQ(c.report.arms[0].singularity.scale, 0.0);
+}
+
 TEST(SafetySingularity, ReportedAsAnAlert) {
   LimitCase c;
   c.rig.world.arms[0].condition = 20.0;

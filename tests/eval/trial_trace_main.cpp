@@ -133,7 +133,7 @@ int main(int argc, char** argv) {
       "#   t activity/motion      base x     y   yaw torso | hand(B) x     y     z | target(B) x   "
       "  y     z | object(W) x     y     z | ik rot_err ee  elbow base_clr stop | C "
       "controller | v base asked -> let through | tilt (rad) of the object and of the hand's z "
-      "axis\n");
+      "axis | torso down_blocked, the other hand's end-effector contact/box\n");
   while (loop.step()) {
     const session::SessionTick& tick = loop.last_tick();
     const double t = loop.elapsed();
@@ -154,7 +154,7 @@ int main(int argc, char** argv) {
     std::printf(
         "%5.1f %-20s %6.2f %5.2f %5.2f %5.3f | %5.2f %5.2f %5.2f | %5.2f %5.2f %5.2f | %5.2f "
         "%5.2f %5.2f | %d %.3f %d/%.2f %d%s %5.2f %d%s | C %5.2f %5.2f %5.2f%s | v %5.2f %5.2f "
-        "%5.2f -> %5.2f %5.2f %5.2f %s | tilt %.2f hand %.2f\n",
+        "%5.2f -> %5.2f %5.2f %5.2f %s | tilt %.2f hand %.2f | torso%s other hand %d/box %d\n",
         t, activity.c_str(), tick.robot.odometry.x, tick.robot.odometry.y, tick.robot.odometry.yaw,
         tick.robot.torso, ee.p.x, ee.p.y, ee.p.z, target.p.x, target.p.y, target.p.z, object[0],
         object[1], object[2], static_cast<int>(tick.ik[side].status),
@@ -170,7 +170,23 @@ int main(int argc, char** argv) {
         safety.base.requested.vx, safety.base.requested.vy, safety.base.requested.wz,
         safety.base.commanded.vx, safety.base.commanded.vy, safety.base.commanded.wz,
         base_filter(safety).c_str(), std::acos(std::clamp(axis[2], -1.0, 1.0)),
-        std::acos(std::clamp(1.0 - 2.0 * (ee.q.x * ee.q.x + ee.q.y * ee.q.y), -1.0, 1.0)));
+        std::acos(std::clamp(1.0 - 2.0 * (ee.q.x * ee.q.x + ee.q.y * ee.q.y), -1.0, 1.0)),
+        safety.torso.down_blocked ? " down_blocked" : "",
+        static_cast<int>(safety.arms[1 - side].end_effector.contact),
+        safety.arms[1 - side].end_effector.box);
+    if (std::getenv("BODYFOLLOW_TRACE_JOINTS")) {
+      // The participant's arm: measured joints, then the targets sent to the port.
+      std::printf("      q");
+      for (const double q : tick.robot.arms[side].q) std::printf(" %6.3f", q);
+      std::printf(" | sent");
+      for (std::size_t j = 0; j < core::kArmJointCount; ++j) {
+        std::printf(" %6.3f", tick.sent.joints.position[3 + 7 * side + j]);
+      }
+      const core::ArmSafetyReport& arm = safety.arms[side];
+      std::printf(" | hold %d limits pos %x vel %x step %x sing %.2f cond %.0f\n",
+                  static_cast<int>(arm.hold), arm.joints.position, arm.joints.velocity,
+                  arm.joints.step, arm.singularity.scale, arm.singularity.condition);
+    }
   }
   const eval::TrialResult r = loop.finish();
   std::printf("%s %s task %.1f s\n", r.completed ? "completed" : "FAILED", r.failure.c_str(),

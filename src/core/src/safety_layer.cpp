@@ -258,8 +258,9 @@ LimitResult SafetyLayer::limit(const SafetyWorld& world, const JointProposal& pr
   for (const Side side : kSides) {
     const std::size_t i = index(side);
     ArmSafetyReport& arm = report.arms[i];
-    const double share = singularity_share(config_.singularity, world.arms[i].condition,
-                                           proposal.condition_at_target[i], arm.singularity);
+    double share = singularity_share(config_.singularity, world.arms[i].condition,
+                                     proposal.condition_at_target[i], arm.singularity);
+    if (proposal.joint_space_move[i]) share = arm.singularity.scale = 1.0;
     report.alerts.singular[i] = share < 1.0;
     if (s.hold_arm[i] || s.hold_all) continue;
     if (!all_finite(target, kFirst[i], kArmJointCount)) {

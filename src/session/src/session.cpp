@@ -130,6 +130,8 @@ const SessionTick& Session::tick(const core::OperatorInput& input, const core::S
   for (const core::Side side : core::kSides) {
     const std::size_t s = core::index(side);
     proposal.condition_at_target[s] = ik_[s].condition(arm_targets_.q[s]);
+    proposal.joint_space_move[s] =
+        last_.commands.targets_valid && last_.commands.arms[s].mode == core::ArmMode::homing;
   }
   const core::LimitResult limited = safety_.limit(world, proposal, report);
   if (limited.valid) {

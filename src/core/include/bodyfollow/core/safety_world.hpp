@@ -90,6 +90,12 @@ struct JointProposal {
   // the step is not taken to leave a singularity).
   std::array<double, kSideCount> condition_at_target{std::numeric_limits<double>::quiet_NaN(),
                                                      std::numeric_limits<double>::quiet_NaN()};
+  // Per arm: the targets follow a joint-space path (the menu button's homing), not an IK
+  // solution. The singularity share guards against the IK's joint speeds growing without
+  // bound near a singularity; a joint-space path's speeds are its own (bounded by the velocity
+  // limit here), so the share does not apply. Without this a homing path through a
+  // near-singular posture halted there until the home timeout.
+  std::array<bool, kSideCount> joint_space_move{};
   double dt = 0.01;  // s since the previous stage-3 call (the control period)
 };
 
