@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
 #include <vector>
 
 #include "bodyfollow/sim/contact_prefilter.hpp"
@@ -109,6 +110,44 @@ TEST(ContactPrefilter, KeepsMujocosOwnRules) {
   mj_forward(m, d);
   EXPECT_EQ(contact_prefilter(m, d, a1, b2), 1);
   EXPECT_EQ(d->ncon, 0);
+}
+
+// A published table answers as the filter does from the model, for every pair and pose of the
+// swinging run above, and only for its own model.
+TEST(ContactPairTable, AnswersAsTheModelDoesAndOnlyForItsModel) {
+  SimConfig config;
+  config.lasers.enabled = false;
+  MujocoRobot robot(scene_mjcf_path(testing::source_dir(), "cleaning"), config);
+  const mjModel* m = &robot.model();
+  mjData* d = &robot.mutable_data();
+  const ContactPairTable table(*m);
+  long box_tests = 0;
+  for (int g1 = 0; g1 < m->ngeom; ++g1) {
+    for (int g2 = 0; g2 < m->ngeom; ++g2) {
+      const int from_model = contact_prefilter(m, d, g1, g2);
+      const ScopedContactPairTable published(table);
+      EXPECT_EQ(contact_prefilter(m, d, g1, g2), from_model) << g1 << ", " << g2;
+      box_tests += table.rule(g1, g2) == ContactPairRule::box_test;
+    }
+  }
+  EXPECT_GT(box_tests, 100);  // arm cylinders against boxes, bottles, each other
+
+  // Another model with the same geom count: its own rules apply, not the published table's.
+  const char* xml = R"(<mujoco><worldbody>
+    <body name="a"><joint type="free"/><geom type="box" size="0.1 0.1 0.1"/></body>
+    <body name="b"><joint type="free"/><geom type="box" size="0.1 0.1 0.1"/></body>
+    </worldbody></mujoco>)";
+  const ModelPtr collides = load_model_string(xml, "pair_table_a.xml");
+  std::string apart_xml = xml;
+  apart_xml.replace(apart_xml.rfind("<geom "), 6, "<geom contype=\"2\" conaffinity=\"2\" ");
+  const ModelPtr apart = load_model_string(apart_xml, "pair_table_b.xml");
+  const DataPtr data = make_data(*apart);
+  mj_forward(apart.get(), data.get());
+  const ContactPairTable collides_table(*collides);
+  EXPECT_EQ(collides_table.rule(0, 1), ContactPairRule::collide);
+  const ScopedContactPairTable published(collides_table);
+  EXPECT_FALSE(collides_table.describes(apart.get()));
+  EXPECT_EQ(contact_prefilter(apart.get(), data.get(), 0, 1), 1);  // contype 2 vs 1: skipped
 }
 
 }  // namespace

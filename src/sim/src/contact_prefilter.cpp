@@ -106,9 +106,20 @@ int builtin_contact_filter(const mjModel* m, int g1, int g2) {
   return 0;
 }
 
-int contact_prefilter(const mjModel* m, mjData* d, int g1, int g2) {
-  if (builtin_contact_filter(m, g1, g2)) return 1;
-  if (!goes_to_convex_collider(m->geom_type[g1], m->geom_type[g2])) return 0;
+namespace {
+
+// The table published on this thread (ScopedContactPairTable), or none.
+thread_local const ContactPairTable* published_table = nullptr;
+
+ContactPairRule rule_from_model(const mjModel* m, int g1, int g2) {
+  if (builtin_contact_filter(m, g1, g2)) return ContactPairRule::skip;
+  return goes_to_convex_collider(m->geom_type[g1], m->geom_type[g2]) ? ContactPairRule::box_test
+                                                                     : ContactPairRule::collide;
+}
+
+// For a pair MuJoCo would send to its convex collider: 1 when the geoms' boxes, grown by the
+// contact margin, are apart.
+int boxes_apart_by_margin(const mjModel* m, const mjData* d, int g1, int g2) {
   // The margin MuJoCo will use for this pair (dynamic pairs: the larger geom margin; the
   // global override replaces it).
   mjtNum margin = std::max(m->geom_margin[g1], m->geom_margin[g2]);
@@ -122,6 +133,48 @@ int contact_prefilter(const mjModel* m, mjData* d, int g1, int g2) {
   half_extents(*m, g1, h1);
   half_extents(*m, g2, h2);
   return boxes_apart(c1, d->geom_xmat + 9 * g1, h1, c2, d->geom_xmat + 9 * g2, h2, margin) ? 1 : 0;
+}
+
+}  // namespace
+
+ContactPairTable::ContactPairTable(const mjModel& m)
+    : model_(&m),
+      ngeom_(m.ngeom),
+      disableflags_(m.opt.disableflags),
+      rules_(static_cast<std::size_t>(m.ngeom) * static_cast<std::size_t>(m.ngeom)) {
+  for (int g1 = 0; g1 < ngeom_; ++g1) {
+    for (int g2 = 0; g2 < ngeom_; ++g2) {
+      rules_[static_cast<std::size_t>(g1) * ngeom_ + g2] = rule_from_model(&m, g1, g2);
+    }
+  }
+}
+
+bool ContactPairTable::describes(const mjModel* m) const noexcept {
+  return m == model_ && m->opt.disableflags == disableflags_;
+}
+
+ScopedContactPairTable::ScopedContactPairTable(const ContactPairTable& table) noexcept
+    : previous_(published_table) {
+  published_table = &table;
+}
+
+ScopedContactPairTable::~ScopedContactPairTable() {
+  published_table = previous_;
+}
+
+int contact_prefilter(const mjModel* m, mjData* d, int g1, int g2) {
+  const ContactPairTable* table = published_table;
+  const ContactPairRule rule =
+      table != nullptr && table->describes(m) ? table->rule(g1, g2) : rule_from_model(m, g1, g2);
+  switch (rule) {
+    case ContactPairRule::skip:
+      return 1;
+    case ContactPairRule::collide:
+      return 0;
+    case ContactPairRule::box_test:
+      break;
+  }
+  return boxes_apart_by_margin(m, d, g1, g2);
 }
 
 void install_contact_prefilter() {

@@ -35,6 +35,7 @@ MujocoRobot::MujocoRobot(const std::filesystem::path& scene_mjcf, const SimConfi
 MujocoRobot::MujocoRobot(ModelPtr model, const SimConfig& config)
     : model_(std::move(model)),
       data_(make_data(*model_)),
+      pair_table_(*model_),
       config_(config),
       rng_(config.seed),
       lasers_(make_lasers(*model_, config.lasers)) {
@@ -176,6 +177,7 @@ void MujocoRobot::step_once() {
 
 void MujocoRobot::advance(double dt) {
   const double step = model_->opt.timestep;
+  const ScopedContactPairTable pairs(pair_table_);
   pending_time_ += dt;
   // Whole physics steps only; a remainder below half a step waits for the next call.
   while (pending_time_ > 0.5 * step) {

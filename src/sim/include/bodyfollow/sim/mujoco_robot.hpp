@@ -17,6 +17,7 @@
 
 #include "bodyfollow/core/robot_port.hpp"
 #include "bodyfollow/sim/base_laser.hpp"
+#include "bodyfollow/sim/contact_prefilter.hpp"
 #include "bodyfollow/sim/mujoco_model.hpp"
 #include "bodyfollow/sim/sim_config.hpp"
 
@@ -67,6 +68,7 @@ class MujocoRobot final : public core::RobotPort {
 
   ModelPtr model_;
   DataPtr data_;
+  ContactPairTable pair_table_;  // of model_, published around the steps (contact_prefilter.hpp)
   SimConfig config_;
   std::mt19937_64 rng_;
 
