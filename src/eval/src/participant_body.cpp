@@ -319,6 +319,23 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
       const double d = torso_goal_ - robot.torso;
       if (std::abs(d) < 0.01 + controller_.torso.speed * reaction || d * tilt_sign_ < 0.0) {
         end_torso_motion(t);
+        return;
+      }
+      if (robot.torso < tilt_bottom_ - kSeenToRise) {
+        tilt_bottom_ = robot.torso;
+        tilt_sank_at_ = t;
+      }
+      // Looking down and the torso does not sink: the display shows why, a held hand above the
+      // region's top raising it as fast (eq. 4 against eq. 2). The person brings that hand
+      // down inside the region and looks down again.
+      const core::Pose& ee = robot.arms[core::index(hand.side())].X_B_EE;
+      const double top = controller_.manipulation_coupling.z_max;
+      if (t - tilt_sank_at_ > kLiftPatience && hand.active() && ee.p.z > top) {
+        core::Pose lowered = ee;
+        lowered.p.z = top - kPushBeyond;
+        hand.reach(lowered, t + sample_simple_reaction_s(profile_, rng_), robot);
+        motion_ = Motion::none;
+        ready_at_ = t + 0.5;
       }
       return;
     }
@@ -384,6 +401,8 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
     if (coupled(modes.torso) && std::abs(d) > 0.01 + controller_.torso.speed * reaction) {
       if (d < 0.0) {
         tilt_sign_ = -1.0;
+        tilt_bottom_ = robot.torso;
+        tilt_sank_at_ = t;
         motion_ = Motion::gaze_tilt;
         return;
       }

@@ -140,6 +140,8 @@ class ParticipantBody {
   double lift_from_ = 0.0;     // the torso when the lift push began
   double lift_top_ = 0.0;      // the highest it has been seen since, in kSeenToRise steps
   double lift_rose_at_ = 0.0;  // s: when it was last seen to rise (or the push began)
+  double tilt_bottom_ = 0.0;   // the lowest the torso has been seen during a gaze tilt
+  double tilt_sank_at_ = 0.0;  // s: when it was last seen to sink (or the tilt began)
   double ready_at_ = 0.0;
   PadPress left_pad_{}, right_pad_{};
   HeadTurn head_{};
