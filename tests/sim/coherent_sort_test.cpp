@@ -66,7 +66,9 @@ std::vector<unsigned char> stable_reference(const Elements& e) {
 
 long sort_in_place(Elements& e) {
   long calls = 0;
-  ::qsort_r(e.bytes.data(), e.count(), e.size, compare_keys, &calls);
+  // qsort_r's base is declared non-null even for no elements (an empty vector's data() may be).
+  unsigned char none = 0;
+  ::qsort_r(e.bytes.empty() ? &none : e.bytes.data(), e.count(), e.size, compare_keys, &calls);
   return calls;
 }
 
