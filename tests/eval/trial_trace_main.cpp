@@ -179,8 +179,11 @@ int main(int argc, char** argv) {
       std::printf("      q");
       for (const double q : tick.robot.arms[side].q) std::printf(" %6.3f", q);
       std::printf(" | sent");
+      const std::size_t arm_first = side == core::index(core::Side::left)
+                                        ? core::port_joint::arm_left_first
+                                        : core::port_joint::arm_right_first;
       for (std::size_t j = 0; j < core::kArmJointCount; ++j) {
-        std::printf(" %6.3f", tick.sent.joints.position[3 + 7 * side + j]);
+        std::printf(" %6.3f", tick.sent.joints.position[arm_first + j]);
       }
       const core::ArmSafetyReport& arm = safety.arms[side];
       std::printf(" | hold %d limits pos %x vel %x step %x sing %.2f cond %.0f\n",

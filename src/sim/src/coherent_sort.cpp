@@ -51,9 +51,11 @@ struct StableLess {
 
 // Insertion sort of order[0, n), giving up (false) after `max_moves` element moves: cheap on
 // an order that is nearly right, and bounded on one that is not.
-bool insertion_sort(Index* order, std::size_t n, const StableLess& less, std::size_t max_moves) {
+// order[0, first) is already sorted.
+bool insertion_sort(Index* order, std::size_t n, const StableLess& less, std::size_t max_moves,
+                    std::size_t first = 1) {
   std::size_t moves = 0;
-  for (std::size_t i = 1; i < n; ++i) {
+  for (std::size_t i = first; i < n; ++i) {
     const Index v = order[i];
     std::size_t j = i;
     while (j > 0 && less(v, order[j - 1])) {
@@ -155,12 +157,13 @@ void coherent_qsort_r(void* base, std::size_t n, std::size_t size, Compare compa
   bool done = false;
   if (found) {
     std::memcpy(s.order, slot.order, n * sizeof(Index));
-    bool moved = false;
-    for (std::size_t k = 1; k < n && !moved; ++k) moved = less(s.order[k], s.order[k - 1]);
-    if (!moved) {
+    // The first element out of order; the insertion sort starts there.
+    std::size_t k = 1;
+    while (k < n && !less(s.order[k], s.order[k - 1])) ++k;
+    if (k == n) {
       ++s.counters.confirmed;
       done = true;
-    } else if (insertion_sort(s.order, n, less, 2 * n)) {
+    } else if (insertion_sort(s.order, n, less, 2 * n, k)) {
       ++s.counters.repaired;
       done = true;
     }
