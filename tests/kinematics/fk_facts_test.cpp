@@ -28,19 +28,19 @@ Eigen::Vector3d position_in_base(std::string_view link,
 // The final TIAGo++ home pose (facts §6), the same values on both arms, torso 0.15.
 std::initializer_list<std::pair<std::string_view, double>> home_pose(std::string_view side) {
   static const std::initializer_list<std::pair<std::string_view, double>> left{
-      {"torso_lift_joint", 0.15}, {"arm_left_1_joint", -1.1},     {"arm_left_2_joint", 1.4679},
-      {"arm_left_3_joint", 2.714}, {"arm_left_4_joint", 1.7095},  {"arm_left_5_joint", -1.5708},
+      {"torso_lift_joint", 0.15},   {"arm_left_1_joint", -1.1},   {"arm_left_2_joint", 1.4679},
+      {"arm_left_3_joint", 2.714},  {"arm_left_4_joint", 1.7095}, {"arm_left_5_joint", -1.5708},
       {"arm_left_6_joint", 1.3898}, {"arm_left_7_joint", 0.0}};
   static const std::initializer_list<std::pair<std::string_view, double>> right{
-      {"torso_lift_joint", 0.15}, {"arm_right_1_joint", -1.1},     {"arm_right_2_joint", 1.4679},
-      {"arm_right_3_joint", 2.714}, {"arm_right_4_joint", 1.7095},  {"arm_right_5_joint", -1.5708},
+      {"torso_lift_joint", 0.15},    {"arm_right_1_joint", -1.1},   {"arm_right_2_joint", 1.4679},
+      {"arm_right_3_joint", 2.714},  {"arm_right_4_joint", 1.7095}, {"arm_right_5_joint", -1.5708},
       {"arm_right_6_joint", 1.3898}, {"arm_right_7_joint", 0.0}};
   return side == "left" ? left : right;
 }
 
 void expect_near(const Eigen::Vector3d& got, const Eigen::Vector3d& expected, double tol) {
-  EXPECT_LT((got - expected).norm(), tol) << "got " << got.transpose() << ", expected "
-                                          << expected.transpose();
+  EXPECT_LT((got - expected).norm(), tol)
+      << "got " << got.transpose() << ", expected " << expected.transpose();
 }
 
 TEST(FkFacts, HeadCameraLinkAtZeroConfiguration) {
@@ -87,8 +87,7 @@ TEST(FkFacts, ZeroConfigurationArmsStickOutSideways) {
   expect_near(position_in_base("gripper_right_grasping_frame", {}), {-0.0574, -1.1351, 0.6642},
               kFactsTolerance);
   expect_near(position_in_base("arm_left_1_link", {}), {-0.0364, 0.19, 0.6952}, kFactsTolerance);
-  expect_near(position_in_base("arm_right_2_link", {}), {-0.0559, -0.315, 0.6642},
-              kFactsTolerance);
+  expect_near(position_in_base("arm_right_2_link", {}), {-0.0559, -0.315, 0.6642}, kFactsTolerance);
 }
 
 // Facts §1.4: the same joint values on both arms give mirror-image poses (y → −y), exact to
@@ -115,6 +114,14 @@ TEST(FkFacts, NamedChainsHaveTheExpectedDof) {
   EXPECT_EQ(named_chain(tiago_model(), "head_camera").dof(), 3);
   EXPECT_EQ(named_chain(tiago_model(), "right_body").joint_names().front(), "torso_lift_joint");
   EXPECT_THROW((void)named_chain(tiago_model(), "third_arm"), std::invalid_argument);
+}
+
+TEST(FkFacts, ASideAndAKindNameTheChainOfThatSide) {
+  EXPECT_EQ(named_chain(tiago_model(), core::Side::left, "grasp").joint_names().front(),
+            "arm_left_1_joint");
+  EXPECT_EQ(named_chain(tiago_model(), core::Side::right, "body").joint_names().back(),
+            "arm_right_7_joint");
+  EXPECT_THROW((void)named_chain(tiago_model(), core::Side::left, "leg"), std::invalid_argument);
 }
 
 }  // namespace

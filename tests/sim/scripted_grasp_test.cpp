@@ -139,8 +139,7 @@ class Script {
         robot_(scene_mjcf_path(testing::source_dir(), scene), config()),
         monitor_(robot_.model(), description_),
         model_(kinematics::RobotModel::from_urdf_file(robot_urdf_path(testing::source_dir()))),
-        ik_(kinematics::named_chain(model_,
-                                    plan.side == core::Side::left ? "left_grasp" : "right_grasp")),
+        ik_(kinematics::named_chain(model_, plan.side, "grasp")),
         plan_(plan),
         rng_(seed) {
     core::JointStates s;

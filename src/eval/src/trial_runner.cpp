@@ -47,8 +47,7 @@ std::array<core::Vec3, 2> home_hands(const kinematics::RobotModel& model,
                                      const core::ArmJoints& home) {
   std::array<core::Vec3, 2> out{};
   for (const core::Side side : {core::Side::left, core::Side::right}) {
-    const kinematics::Chain chain =
-        kinematics::named_chain(model, side == core::Side::left ? "left_body" : "right_body");
+    const kinematics::Chain chain = kinematics::named_chain(model, side, "body");
     Eigen::VectorXd q = Eigen::VectorXd::Zero(chain.dof());
     for (std::size_t j = 0; j < home.size(); ++j) q[static_cast<int>(j) + 1] = home[j];
     kinematics::Pose X;

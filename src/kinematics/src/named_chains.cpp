@@ -14,4 +14,8 @@ Chain named_chain(const RobotModel& model, std::string_view name) {
   throw std::invalid_argument("unknown chain '" + std::string(name) + "' (valid: " + valid + ")");
 }
 
+Chain named_chain(const RobotModel& model, core::Side side, std::string_view kind) {
+  return named_chain(model, std::string(core::to_string(side)) + "_" + std::string(kind));
+}
+
 }  // namespace bodyfollow::kinematics

@@ -8,9 +8,7 @@ namespace bodyfollow::session {
 ArmIk::ArmIk(const kinematics::RobotModel& model, core::Side side,
              const kinematics::IkConfig& config)
     : torso_chain_(model.chain("base_footprint", "torso_lift_link")),
-      solver_(
-          kinematics::named_chain(model, side == core::Side::left ? "left_grasp" : "right_grasp"),
-          config) {}
+      solver_(kinematics::named_chain(model, side, "grasp"), config) {}
 
 kinematics::IkResult ArmIk::track(const core::Pose& X_B_EE_target, double torso,
                                   const core::ArmJoints& q, double dt) {

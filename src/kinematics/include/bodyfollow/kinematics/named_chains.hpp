@@ -4,6 +4,7 @@
 #include <optional>
 #include <string_view>
 
+#include "bodyfollow/core/names.hpp"
 #include "bodyfollow/kinematics/robot_model.hpp"
 
 namespace bodyfollow::kinematics {
@@ -15,6 +16,8 @@ struct ChainSpec {
   std::string_view description;
 };
 
+// One chain per line: a table.
+// clang-format off
 inline constexpr std::array<ChainSpec, 7> kNamedChains{{
     {"left_arm", "torso_lift_link", "arm_left_tool_link", "7-DoF left arm (the IK chain of the public baseline)"},
     {"right_arm", "torso_lift_link", "arm_right_tool_link", "7-DoF right arm (the IK chain of the public baseline)"},
@@ -24,6 +27,7 @@ inline constexpr std::array<ChainSpec, 7> kNamedChains{{
     {"right_body", "base_footprint", "gripper_right_grasping_frame", "8-DoF torso lift + right arm, in the base frame"},
     {"head_camera", "base_footprint", "head_front_camera_link", "torso lift + head pan/tilt to the camera"},
 }};
+// clang-format on
 
 [[nodiscard]] inline std::optional<ChainSpec> find_chain_spec(std::string_view name) {
   for (const ChainSpec& spec : kNamedChains) {
@@ -34,5 +38,7 @@ inline constexpr std::array<ChainSpec, 7> kNamedChains{{
 
 // The named chain; throws std::invalid_argument listing the valid names for an unknown one.
 [[nodiscard]] Chain named_chain(const RobotModel& model, std::string_view name);
+// One side's chain of a kind ("arm", "grasp" or "body"): named_chain(model, "<side>_<kind>").
+[[nodiscard]] Chain named_chain(const RobotModel& model, core::Side side, std::string_view kind);
 
 }  // namespace bodyfollow::kinematics
