@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
@@ -55,6 +56,7 @@ constexpr std::array<std::string_view, 20> kStepNames{
 constexpr double kGraspHeight = 0.10;       // m above the object's bottom
 constexpr double kPadReach = 0.05;          // m the object's axis lies beyond the grasp frame
 constexpr double kApproachDistance = 0.12;  // m in front of the grasp pose
+constexpr double kHandBack = 0.40;  // m ahead of the base: an empty hand while the body moves
 // m: lined up in front of a bottle, the hand is this close to the approach line: the open
 // fingers (0.09 m apart) pass a bottle 0.064-0.072 m wide with 9-13 mm to spare on each side.
 constexpr double kLineUpLateral = 0.008;
@@ -212,6 +214,9 @@ struct SimulatedParticipant::State {
   core::Vec3 approach{};   // unit, horizontal: the robot's heading at the grasp
   core::Vec3 place_W{};    // grasp frame at the release, W
   core::Vec3 place_approach{};
+  // Stow: how high (B) the object is held to pass over its target's rim on the way to the
+  // stand (-inf: no rim, the body's pushes may hold it lower).
+  double carry_z = -std::numeric_limits<double>::infinity();
   std::array<double, 3> stand{};
   std::string failure;
   ParticipantAction action;
@@ -351,8 +356,16 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
       s.corrections = 0;
       s.waypoint_set = false;
     } else if (s.body_retries < kMaxBodyRetries) {
-      // Out of reach from here: step the body toward the waypoint, then aim again.
+      // Out of reach from here: step the body toward the waypoint, then aim again. An empty
+      // hand comes back toward the body first (the body moves once it is there): left
+      // stretched out toward a bottle, its fingers met it as the base drove up (traced:
+      // knocked_over:bottle_2 during go_to_object).
       ++s.body_retries;
+      if (!holding) {
+        core::Pose back = robot.arms[core::index(s.side)].X_B_EE;
+        back.p.x = std::min(back.p.x, kHandBack);
+        s.hand.reach(back, t + s.profile.correction_latency_s, robot);
+      }
       s.body.nudge_toward(goal.p, robot, t);
       s.corrections = 0;
       s.waypoint_set = false;
@@ -362,7 +375,8 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
     }
   };
 
-  s.body.set_carrying(holding);
+  s.body.set_carrying(
+      holding, s.step == Step::go_to_target ? s.carry_z : -std::numeric_limits<double>::infinity());
   s.body.begin_tick(t, robot, view.safety, s.action.modes, s.hand);
   if (t >= s.ready_at && !s.body.busy()) {
     switch (s.step) {
@@ -496,9 +510,15 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
         }
         // High enough to pass over the target's edge, inside the workspace region (so the
         // body does not move by it), and never lower than it was lifted (the object would
-        // meet its support's edge); no higher than the arm comfortably reaches.
-        const double z = std::min(ParticipantBody::hand_high(robot.torso) + 0.02,
-                                  std::max(lifted, s.place_W.z + 0.06));
+        // meet its support's edge); no higher than the arm comfortably reaches, except over a
+        // container's rim: the base carries the object over it on its way to the stand
+        // (traced: a bottle held below the wall organizer's rim was pushed into its wall).
+        const double over_edge = s.place_W.z + 0.06;
+        const bool rim = task.release_z > task.p_W_place.z;
+        const double ceiling = ParticipantBody::hand_high(robot.torso) + 0.02;
+        const double z =
+            std::min(rim ? std::max(ceiling, over_edge) : ceiling, std::max(lifted, over_edge));
+        s.carry_z = rim ? z - kLoose : -std::numeric_limits<double>::infinity();
         // 0.5 m ahead: nearer the body at shoulder height the arm folds against its limits.
         const Eigen::Vector3d held(0.50, s.side == core::Side::left ? 0.2 : -0.2, z);
         // Held, not placed: a few centimetres off is enough.
@@ -512,7 +532,10 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
         break;
       case Step::insert:
         hand_to({s.place_W.x, s.place_W.y, s.place_W.z + (pinch ? 0.04 : kInsertAbove)},
-                s.place_approach, Step::lower, {.best_effort = true, .loose = kLoose});
+                s.place_approach, Step::lower,
+                {.best_effort = true,
+                 .loose = kLoose,
+                 .pace = pinch ? ParticipantHand::kRobotPace : kGraspPace});
         break;
       case Step::lower:
         if (!pinch && s.waypoint_set && object.z <= task.release_z + kTouchDown) {

@@ -321,16 +321,13 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
         end_torso_motion(t);
         return;
       }
-      if (robot.torso < tilt_bottom_ - kSeenToRise) {
-        tilt_bottom_ = robot.torso;
-        tilt_sank_at_ = t;
-      }
+      tilt_progress_.observe(robot.torso, t, kSeenToRise);
       // Looking down and the torso does not sink: the display shows why, a held hand above the
       // region's top raising it as fast (eq. 4 against eq. 2). The person brings that hand
       // down inside the region and looks down again.
       const core::Pose& ee = robot.arms[core::index(hand.side())].X_B_EE;
       const double top = controller_.manipulation_coupling.z_max;
-      if (t - tilt_sank_at_ > kLiftPatience && hand.active() && ee.p.z > top) {
+      if (tilt_progress_.still_for(t) > kLiftPatience && hand.active() && ee.p.z > top) {
         core::Pose lowered = ee;
         lowered.p.z = top - kPushBeyond;
         hand.reach(lowered, t + sample_simple_reaction_s(profile_, rng_), robot);
@@ -346,12 +343,9 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
       // But only once it is seen to rise: for a raise shorter than that coast the person
       // still pushes, briefly (before, raises of 3-7 cm were let go before the hand had
       // left the region, and the torso never moved).
-      if (robot.torso > lift_top_ + kSeenToRise) {
-        lift_top_ = robot.torso;
-        lift_rose_at_ = t;
-      }
-      const bool risen = lift_top_ > lift_from_;
-      const bool stuck = t - lift_rose_at_ > kLiftPatience;
+      lift_progress_.observe(robot.torso, t, kSeenToRise);
+      const bool risen = lift_progress_.moved();
+      const bool stuck = lift_progress_.still_for(t) > kLiftPatience;
       if ((risen && d < 0.01 + controller_.torso.speed * (reaction + kReturnTime)) || stuck) {
         hand.reach(rest_B_, t + sample_simple_reaction_s(profile_, rng_), robot);
         end_torso_motion(t);
@@ -401,8 +395,7 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
     if (coupled(modes.torso) && std::abs(d) > 0.01 + controller_.torso.speed * reaction) {
       if (d < 0.0) {
         tilt_sign_ = -1.0;
-        tilt_bottom_ = robot.torso;
-        tilt_sank_at_ = t;
+        tilt_progress_.begin(robot.torso, t, tilt_sign_);
         motion_ = Motion::gaze_tilt;
         return;
       }
@@ -411,8 +404,7 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
         return;
       }
       rest_B_ = robot.arms[core::index(hand.side())].X_B_EE;
-      lift_from_ = lift_top_ = robot.torso;
-      lift_rose_at_ = t;
+      lift_progress_.begin(robot.torso, t, +1.0);
       core::Pose push = rest_B_;
       push.p.z = controller_.manipulation_coupling.z_max + kPushBeyond;
       hand.reach(push, t, robot);
@@ -507,7 +499,8 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
         (blocked_pushes_ > 0 ? 1 : 0) + (push_axis_ == 0 && push_sign_ > 0.0 ? refused_drives_ : 0);
     const double raise = kRaiseAfterBlock * raises;
     const double top = hand_high(robot.torso) + raise;
-    rest_B_.p.z = std::clamp(ee.p.z, top - 0.15, top);
+    // Not lower than a held object must stay (it would meet a rim on the way).
+    rest_B_.p.z = std::max(std::clamp(ee.p.z, top - 0.15, top), std::min(ee.p.z, keep_above_));
     if (blocked_pushes_ > 0) rest_B_.p.x = std::max(rest_B_.p.x, 0.40);
     rest_B_.p.x = std::min(rest_B_.p.x, refused_rest_x_);
     core::Pose push = rest_B_;

@@ -23,6 +23,7 @@
 #include "bodyfollow/eval/human_tremor.hpp"
 #include "bodyfollow/eval/participant_hand.hpp"
 #include "bodyfollow/eval/task_plan.hpp"
+#include "bodyfollow/eval/torso_progress.hpp"
 
 namespace bodyfollow::eval {
 
@@ -36,8 +37,12 @@ class ParticipantBody {
   void begin_tick(double t, const core::RobotState& robot, const core::SafetyReport* safety,
                   const core::ChannelModes& modes, ParticipantHand& hand);
 
-  // Whether the operating hand holds an object (the body avoids backing up with it).
-  void set_carrying(bool carrying) { carrying_ = carrying; }
+  // Whether the operating hand holds an object (the body avoids backing up with it), and how
+  // high (B) it is to stay while the body moves (over a container's rim; -inf: no need).
+  void set_carrying(bool carrying, double keep_above = -std::numeric_limits<double>::infinity()) {
+    carrying_ = carrying;
+    keep_above_ = keep_above;
+  }
 
   // Move the body to `pose` (x, y, yaw in W).
   void start(const std::array<double, 3>& pose, double t);
@@ -112,6 +117,7 @@ class ParticipantBody {
   core::ChannelModes modes_;
   bool slow_ = true;
   bool carrying_ = false;
+  double keep_above_ = -std::numeric_limits<double>::infinity();
   bool elbow_alert_ = false;  // the operating arm's elbow or wrist alert of the last tick
   int blocked_pushes_ = 0;    // pushes ended by an elbow alert (this body move)
   // The safety layer refuses the base direction being driven (a hand beside furniture; the
@@ -137,11 +143,8 @@ class ParticipantBody {
   double closest_ = 0.0;    // the base's nearest approach to its stand (this body move)
   double travelled_ = 0.0;  // m the base travelled since it last came kHeadway nearer
   std::optional<core::BaseOdometry> last_odometry_;
-  double lift_from_ = 0.0;     // the torso when the lift push began
-  double lift_top_ = 0.0;      // the highest it has been seen since, in kSeenToRise steps
-  double lift_rose_at_ = 0.0;  // s: when it was last seen to rise (or the push began)
-  double tilt_bottom_ = 0.0;   // the lowest the torso has been seen during a gaze tilt
-  double tilt_sank_at_ = 0.0;  // s: when it was last seen to sink (or the tilt began)
+  TorsoProgress lift_progress_;  // the torso seen to rise under a lift push
+  TorsoProgress tilt_progress_;  // ... and to sink under a gaze tilt
   double ready_at_ = 0.0;
   PadPress left_pad_{}, right_pad_{};
   HeadTurn head_{};
