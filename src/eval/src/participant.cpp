@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
@@ -214,9 +213,9 @@ struct SimulatedParticipant::State {
   core::Vec3 approach{};   // unit, horizontal: the robot's heading at the grasp
   core::Vec3 place_W{};    // grasp frame at the release, W
   core::Vec3 place_approach{};
-  // Stow: how high (B) the object is held to pass over its target's rim on the way to the
-  // stand (-inf: no rim, the body's pushes may hold it lower).
-  double carry_z = -std::numeric_limits<double>::infinity();
+  // Stow: how high (B) the hand must stay, within kLoose of where it holds the object, for
+  // the object to pass over its target's rim on the way to the stand (no rim: none).
+  double carry_z = ParticipantBody::kNoCarryHeight;
   std::array<double, 3> stand{};
   std::string failure;
   ParticipantAction action;
@@ -375,8 +374,8 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
     }
   };
 
-  s.body.set_carrying(
-      holding, s.step == Step::go_to_target ? s.carry_z : -std::numeric_limits<double>::infinity());
+  s.body.set_carrying(holding,
+                      s.step == Step::go_to_target ? s.carry_z : ParticipantBody::kNoCarryHeight);
   s.body.begin_tick(t, robot, view.safety, s.action.modes, s.hand);
   if (t >= s.ready_at && !s.body.busy()) {
     switch (s.step) {
@@ -518,7 +517,7 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
         const double ceiling = ParticipantBody::hand_high(robot.torso) + 0.02;
         const double z =
             std::min(rim ? std::max(ceiling, over_edge) : ceiling, std::max(lifted, over_edge));
-        s.carry_z = rim ? z - kLoose : -std::numeric_limits<double>::infinity();
+        s.carry_z = rim ? z - kLoose : ParticipantBody::kNoCarryHeight;
         // 0.5 m ahead: nearer the body at shoulder height the arm folds against its limits.
         const Eigen::Vector3d held(0.50, s.side == core::Side::left ? 0.2 : -0.2, z);
         // Held, not placed: a few centimetres off is enough.

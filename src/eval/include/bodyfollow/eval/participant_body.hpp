@@ -37,9 +37,11 @@ class ParticipantBody {
   void begin_tick(double t, const core::RobotState& robot, const core::SafetyReport* safety,
                   const core::ChannelModes& modes, ParticipantHand& hand);
 
+  // No height a held object must keep while the body moves.
+  static constexpr double kNoCarryHeight = -std::numeric_limits<double>::infinity();
   // Whether the operating hand holds an object (the body avoids backing up with it), and how
-  // high (B) it is to stay while the body moves (over a container's rim; -inf: no need).
-  void set_carrying(bool carrying, double keep_above = -std::numeric_limits<double>::infinity()) {
+  // high (B) it is to stay while the body moves (over a container's rim).
+  void set_carrying(bool carrying, double keep_above = kNoCarryHeight) {
     carrying_ = carrying;
     keep_above_ = keep_above;
   }
@@ -117,7 +119,7 @@ class ParticipantBody {
   core::ChannelModes modes_;
   bool slow_ = true;
   bool carrying_ = false;
-  double keep_above_ = -std::numeric_limits<double>::infinity();
+  double keep_above_ = kNoCarryHeight;
   bool elbow_alert_ = false;  // the operating arm's elbow or wrist alert of the last tick
   int blocked_pushes_ = 0;    // pushes ended by an elbow alert (this body move)
   // The safety layer refuses the base direction being driven (a hand beside furniture; the
