@@ -285,10 +285,11 @@ JointVector uniform_configuration(const Chain& chain, kinematics::IkRandom& rand
 //  - teleop: an operator working in one region: random centres in the middle half of each
 //    range, amplitudes 15-40 % of the half-range, joint speeds <= 1/4 of the limits. Every
 //    4th path is centred on the wrist singularity (arm_*_6_joint = 0), every 4th + 1 swings
-//    the elbow to within 0.02 rad of the straight arm (arm_*_4_joint between 0.02 and
-//    0.58 rad; κ(J) there exceeds 100) without crossing it: through j4 = 0 the elbow would
-//    flip to its mirror branch at the edge of the workspace, which no tracker can follow
-//    without a jump (the sweep style does cross it).
+//    the elbow between 0.02 and 0.58 rad (arm_*_4_joint). That was meant to stop short of
+//    the straight arm, but TIAGo's straight arm is not at 0: the links' offsets put it at
+//    0.02-0.18 rad, moving with the other joints (docs/ik.md), so these paths pass through
+//    it. Keeping them as they are keeps the benchmark as hard as its published figures; a
+//    floor above the straight arm would remove 40 % of the near-singular steps.
 //  - sweep: a stress test: every joint sweeps 40-100 % of its range about mid-range at up
 //    to 1/2 of its velocity limit, constantly crossing singularities and nearing limits.
 // The bench counts the path steps that are near-singular (κ(J) > 100).
