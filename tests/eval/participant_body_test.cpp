@@ -237,6 +237,62 @@ TEST(ParticipantBody, ABaseThatMovesWithoutGettingNearerIsGivenUp) {
   EXPECT_TRUE(creeping.still_busy);
 }
 
+// The cleaning scene's furniture near its middle (x_min, y_min, x_max, y_max): the high
+// table, the low table, the wall organizer and the shelf.
+std::vector<Footprint> cleaning_middle() {
+  return {Footprint{0.6, -0.45, 1.2, 0.45}, Footprint{-0.45, 0.85, 0.45, 1.45},
+          Footprint{-1.3, -0.25, -1.0, 0.25}, Footprint{-0.435, -1.415, 0.435, -1.0}};
+}
+
+TEST(ParticipantBody, TheApproachAfterADetourIsJudgedFromTheDetour) {
+  // Traced (seed 3, participant 4): beside the high table, too near it to turn, asked to stand
+  // a quarter turn round 0.13 m away (bottle_2's stand at the low table). The participant backs
+  // into the open, turns there and drives to the stand one axis at a time. The first axis took
+  // 0.3 m without coming nearer than the stand had been before the detour, and the body move
+  // was given up 0.19 m short. The robot here follows the baseline touchpads at the slow
+  // speeds (left pad: translation, right pad: rotation), as the controller would move it.
+  core::OperatorInput last;
+  const auto pressed = [&last](const core::OperatorInput& input, const ParticipantBody&) {
+    last = input;
+    return input.hands[core::index(core::Side::left)].touchpad.pressed ||
+           input.hands[core::index(core::Side::right)].touchpad.pressed;
+  };
+  const auto slow = [](bool, core::SafetyReport& safety) {
+    safety.speed.mode = core::BaseSpeedMode::slow;
+  };
+  const auto follow_the_pads = [&last](double, core::RobotState& robot) {
+    const core::Touchpad& drive = last.hands[core::index(core::Side::left)].touchpad;
+    const core::Touchpad& turn = last.hands[core::index(core::Side::right)].touchpad;
+    const double v = kController.base.translation_speed_slow * 0.01;
+    const double vx = drive.pressed ? v * drive.y : 0.0, vy = drive.pressed ? -v * drive.x : 0.0;
+    core::BaseOdometry& base = robot.odometry;
+    base.x += vx * std::cos(base.yaw) - vy * std::sin(base.yaw);
+    base.y += vx * std::sin(base.yaw) + vy * std::cos(base.yaw);
+    if (turn.pressed) base.yaw -= kController.base.rotation_speed_slow * 0.01 * turn.x;
+  };
+  BodyRig r(5);
+  r.body.set_furniture(cleaning_middle());
+  r.robot.odometry = {.x = 0.0, .y = 0.24, .yaw = 0.74};
+  const std::array<double, 3> stand{0.125, 0.25, 1.5708};
+  r.body.start(stand, 0.0);
+  const core::ChannelModes modes = core::all_channels(core::ChannelMode::baseline);
+  double farthest = 0.0;
+  for (int k = 0; k < 12000 && r.body.busy(); ++k) {
+    const double t = 0.01 * k;
+    (void)pressed(r.write(t), r.body);
+    core::SafetyReport safety;
+    slow(true, safety);
+    follow_the_pads(t, r.robot);
+    r.body.begin_tick(t, r.robot, &safety, modes, r.hand);
+    farthest = std::max(farthest,
+                        std::hypot(r.robot.odometry.x - stand[0], r.robot.odometry.y - stand[1]));
+  }
+  EXPECT_GT(farthest, 0.3) << "the detour should lead away from the stand";
+  EXPECT_FALSE(r.body.busy());
+  EXPECT_LT(std::hypot(r.robot.odometry.x - stand[0], r.robot.odometry.y - stand[1]), 0.1)
+      << "stood at " << r.robot.odometry.x << ", " << r.robot.odometry.y;
+}
+
 // A coupled-control participant asked to raise the torso by `raise` (the hand's comfortable
 // band that much higher), by holding the hand above the region's top (eq. 6), while the robot
 // stays where it is. How long the lift push lasted, and whether the body was still busy.

@@ -471,7 +471,12 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
   }
   if (distance <= kDriveTolerance) {
     if (detour_) {
+      // In the open: the approach to the stand starts from here. Its headway is measured
+      // afresh: measured against the gap before the detour, a stand the detour led away from
+      // was given up 0.3 m into the approach, short of it (traced: seed 3, participant 4 stood
+      // 0.19 m short of bottle_2's stand and knocked it over reaching 0.9 m for it).
       detour_.reset();
+      reset_headway();
     } else if (std::abs(e_yaw) <= kYawTolerance) {
       goal_.reset();
     }
