@@ -102,6 +102,25 @@ TEST(SafetyScenario, DrivingAtATableInFastModeStopsBeforeContact) {
   run_scenario({"table fast", "training", {-0.6, 0.45, 0.0}, 1.0, 0.55, true, 15.0});
 }
 
+// A scene's fast region reaches the safety layer through the world builder: with the open
+// middle of the cleaning scene as its region, the base runs fast there and slow beside the
+// shelf (docs/simulation.md, "Fast region"; the shipped scene has none).
+TEST(SafetyScenario, ASceneFastRegionIsFastInsideAndSlowOutside) {
+  for (const auto& [start, fast] : {std::pair{std::array<double, 3>{-0.2, -0.07, 0.0}, true},
+                                    std::pair{std::array<double, 3>{0.0, -0.6, 0.0}, false}}) {
+    GuardedRig rig("cleaning", start);
+    sim::SceneDescription scene = rig.scene;
+    scene.fast_region = sim::FloorRegion{{-0.2, -0.07}, {0.4, 0.66}};
+    rig.world = std::make_unique<sim::SafetyWorldBuilder>(scene, rig.model, *rig.robot);
+    ASSERT_TRUE(rig.world->world().has_fast_region);
+    SessionTick tick;
+    for (int k = 0; k < 10; ++k) tick = rig.guarded(drive(0.0));
+    ASSERT_TRUE(tick.safety_applied);
+    EXPECT_EQ(tick.safety.speed.mode, fast ? core::BaseSpeedMode::fast : core::BaseSpeedMode::slow)
+        << "base at " << start[0] << ", " << start[1];
+  }
+}
+
 // The operator input stops arriving while the base drives in the open: the commanded twist
 // is zero from the first tick the input is older than the timeout (0.1 s), and the base then
 // brakes to a stop.

@@ -48,7 +48,7 @@ TEST_P(Scene, ObjectsRestOnTheirFurnitureAfterSettling) {
 
 INSTANTIATE_TEST_SUITE_P(StudyScenes, Scene, ::testing::ValuesIn(kSceneNames));
 
-TEST(SceneDescription, RejectsUnknownKeysAndUnknownTargets) {
+TEST(SceneDescription, ReadsAFastRegionAndRejectsUnknownKeysAndUnknownTargets) {
   const auto dir = std::filesystem::temp_directory_path();
   const auto write = [&](const std::string& text) {
     const auto path = dir / "bodyfollow_scene_test.yaml";
@@ -69,6 +69,19 @@ TEST(SceneDescription, RejectsUnknownKeysAndUnknownTargets) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("scene.colour: unknown key"), std::string::npos)
         << e.what();
+  }
+  const SceneDescription fast = load_scene_description(
+      write(head + "fast_region: {center: [-0.2, 0.1], size: [0.4, 0.6]}\nobjects: []\n"));
+  ASSERT_TRUE(fast.fast_region.has_value());
+  EXPECT_EQ(fast.fast_region->center, (Vec2{-0.2, 0.1}));
+  EXPECT_EQ(fast.fast_region->size, (Vec2{0.4, 0.6}));
+  EXPECT_FALSE(load_scene_description(write(head + "objects: []\n")).fast_region.has_value());
+  try {
+    (void)load_scene_description(
+        write(head + "fast_region: {center: [0, 0], size: [0.5, 0]}\nobjects: []\n"));
+    FAIL() << "an empty fast region was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("fast_region.size"), std::string::npos) << e.what();
   }
   try {
     (void)load_scene_description(write(

@@ -61,6 +61,11 @@ SafetyWorldBuilder::SafetyWorldBuilder(const SceneDescription& scene,
              laser_mount(model, "base_rear_laser_link")} {
   boxes_.reserve(scene.furniture.size());
   for (const FurnitureBox& box : scene.furniture) boxes_.push_back(to_safety_box(box));
+  if (const auto& fast = scene.fast_region) {
+    set_fast_region(
+        {{fast->center[0] - 0.5 * fast->size[0], fast->center[1] - 0.5 * fast->size[1]},
+         {fast->center[0] + 0.5 * fast->size[0], fast->center[1] + 0.5 * fast->size[1]}});
+  }
   // Size the scans and the merged point buffer once.
   std::size_t total = 0;
   for (std::size_t l = 0; l < scans_.size(); ++l) {

@@ -89,7 +89,8 @@ SceneDescription load_scene_description(const std::filesystem::path& yaml) {
   } catch (const YAML::Exception& e) {
     throw std::runtime_error(yaml.string() + ": " + e.what());
   }
-  r.only_keys(root, "scene", {"name", "summary", "robot_start", "furniture", "targets", "objects"});
+  r.only_keys(root, "scene",
+              {"name", "summary", "robot_start", "furniture", "targets", "objects", "fast_region"});
   SceneDescription scene;
   scene.name = r.get<std::string>(root, "scene", "name");
   scene.summary = r.get<std::string>(root, "scene", "summary");
@@ -143,6 +144,15 @@ SceneDescription load_scene_description(const std::filesystem::path& yaml) {
       unique(path, t.name);
       scene.targets.push_back(t);
     }
+  }
+  if (const YAML::Node fast = root["fast_region"]) {
+    r.only_keys(fast, "fast_region", {"center", "size"});
+    FloorRegion region{r.numbers<2>(fast, "fast_region", "center"),
+                       r.numbers<2>(fast, "fast_region", "size")};
+    if (!(region.size[0] > 0.0) || !(region.size[1] > 0.0)) {
+      r.fail("fast_region.size", "expected positive sizes");
+    }
+    scene.fast_region = region;
   }
   const YAML::Node objects = r.need(root, "scene", "objects");
   for (std::size_t i = 0; i < objects.size(); ++i) {

@@ -6,10 +6,11 @@
 // four outer corners (the hand points the end-effector rules also guard) and the arm
 // Jacobian's condition number by forward kinematics at the measured joints.
 //
-// The scene descriptions have no fast region; one can be set (set_fast_region), otherwise
-// the world has none and the safety config's speed_mode.fast_without_region decides (default
-// slow). Construction allocates (it reads both lasers once to size the point buffer);
-// update() allocates nothing and throws nothing.
+// The fast region is the scene's (`fast_region`; the shipped scenes have none, see
+// docs/simulation.md) or one set with set_fast_region; without one the safety config's
+// speed_mode.fast_without_region decides (default slow).
+// Construction allocates (it reads both lasers once to size the point buffer); update() allocates
+// nothing and throws nothing.
 #include <array>
 #include <vector>
 

@@ -6,6 +6,7 @@
 // the robot starts at robot_start.
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -47,6 +48,12 @@ struct SceneObject {
   std::string target;  // a TargetRegion name
 };
 
+// An axis-aligned floor area (m): `center` ± `size`/2.
+struct FloorRegion {
+  Vec2 center{};
+  Vec2 size{};
+};
+
 struct SceneDescription {
   std::string name;
   std::string summary;
@@ -54,6 +61,9 @@ struct SceneDescription {
   std::vector<FurnitureBox> furniture;
   std::vector<TargetRegion> targets;  // includes each container's interior
   std::vector<SceneObject> objects;
+  // The open middle of the workspace where the base runs in fast mode (system-spec Sec. III,
+  // the GUI's purple region), for the base centre; none: the safety config decides.
+  std::optional<FloorRegion> fast_region;
 };
 
 // The scenes of the study (system-spec Sec. IV), in the order the docs list them.
