@@ -252,15 +252,7 @@ TEST(ParticipantBody, TheApproachAfterADetourIsJudgedFromTheDetour) {
   // was given up 0.19 m short. The robot here follows the baseline touchpads at the slow
   // speeds (left pad: translation, right pad: rotation), as the controller would move it.
   core::OperatorInput last;
-  const auto pressed = [&last](const core::OperatorInput& input, const ParticipantBody&) {
-    last = input;
-    return input.hands[core::index(core::Side::left)].touchpad.pressed ||
-           input.hands[core::index(core::Side::right)].touchpad.pressed;
-  };
-  const auto slow = [](bool, core::SafetyReport& safety) {
-    safety.speed.mode = core::BaseSpeedMode::slow;
-  };
-  const auto follow_the_pads = [&last](double, core::RobotState& robot) {
+  const auto follow_the_pads = [&last](core::RobotState& robot) {
     const core::Touchpad& drive = last.hands[core::index(core::Side::left)].touchpad;
     const core::Touchpad& turn = last.hands[core::index(core::Side::right)].touchpad;
     const double v = kController.base.translation_speed_slow * 0.01;
@@ -279,10 +271,10 @@ TEST(ParticipantBody, TheApproachAfterADetourIsJudgedFromTheDetour) {
   double farthest = 0.0;
   for (int k = 0; k < 12000 && r.body.busy(); ++k) {
     const double t = 0.01 * k;
-    (void)pressed(r.write(t), r.body);
+    last = r.write(t);
     core::SafetyReport safety;
-    slow(true, safety);
-    follow_the_pads(t, r.robot);
+    safety.speed.mode = core::BaseSpeedMode::slow;
+    follow_the_pads(r.robot);
     r.body.begin_tick(t, r.robot, &safety, modes, r.hand);
     farthest = std::max(farthest,
                         std::hypot(r.robot.odometry.x - stand[0], r.robot.odometry.y - stand[1]));
