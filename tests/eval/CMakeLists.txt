@@ -19,6 +19,7 @@ bodyfollow_test(eval_tests
     human_allocation_test.cpp
     participant_side_test.cpp
     participant_body_test.cpp
+    participant_regrasp_test.cpp
     torso_progress_test.cpp
   DEPENDS bodyfollow::eval)
 

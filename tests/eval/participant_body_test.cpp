@@ -93,34 +93,57 @@ Outcome run_against_a_still_robot(std::uint64_t seed, core::ChannelMode mode,
                              [](double, core::RobotState&) {});
 }
 
-// A baseline participant asked to drive 1 m straight ahead; the safety report either refuses
-// the forward drive (a hand beside furniture) or lets it through. Counts left-pad presses.
-Outcome drive_ahead(bool refused) {
-  return run_against_a_still_robot(
-      5, core::ChannelMode::baseline, {1.0, 0.0, 0.0}, {},
+// How the robot answers a baseline drive: the safety layer refuses it (a hand beside
+// furniture), or lets it through and the robot follows, or lets it through and the robot
+// stays put all the same (held by something the safety layer does not watch).
+enum class Answer { refused, followed, held_unseen };
+
+// A baseline participant asked to drive 3 m straight ahead against a robot that answers so.
+// Counts left-pad presses.
+Outcome drive_ahead(Answer answer) {
+  bool pressed_now = false;
+  return run_against_a_robot(
+      5, core::ChannelMode::baseline, {3.0, 0.0, 0.0}, {},
       [](const core::OperatorInput& input, const ParticipantBody&) {
         return input.hands[core::index(core::Side::left)].touchpad.pressed;
       },
-      [refused](bool pressed, core::SafetyReport& safety) {
+      [answer, &pressed_now](bool pressed, core::SafetyReport& safety) {
+        pressed_now = pressed;
+        const bool refused = answer == Answer::refused;
         safety.base.requested.vx = pressed ? kController.base.translation_speed_slow : 0.0;
         safety.base.commanded.vx = refused ? 0.0 : safety.base.requested.vx;
         safety.blocks.forward = refused;
+      },
+      [answer, &pressed_now](double, core::RobotState& robot) {
+        if (answer == Answer::followed && pressed_now) {
+          robot.odometry.x += kController.base.translation_speed_slow * 0.01;
+        }
       });
 }
 
 TEST(ParticipantBody, ARefusedDriveEndsAfterAFewTriesInsteadOfPressingForever) {
-  const Outcome refused = drive_ahead(true);
+  const Outcome refused = drive_ahead(Answer::refused);
   EXPECT_FALSE(refused.still_busy);
   EXPECT_GE(refused.onsets, 2);  // it tried again (after moving the hand in) before stopping
   EXPECT_LE(refused.onsets, 5);
 }
 
-TEST(ParticipantBody, ADriveTheSafetyLayerLetsThroughKeepsGoing) {
-  // The same robot that does not move, but nothing refused: the participant keeps driving
-  // (they do not give up on a slow robot, only on one the display shows held).
-  const Outcome free = drive_ahead(false);
+TEST(ParticipantBody, ADriveTheRobotFollowsKeepsGoing) {
+  // Let through and followed at the slow speed: the participant keeps driving the whole
+  // minute (3 m at 0.03 m/s takes longer).
+  const Outcome free = drive_ahead(Answer::followed);
   EXPECT_TRUE(free.still_busy);
   EXPECT_GE(free.onsets, 5);
+}
+
+TEST(ParticipantBody, ADriveTheRobotDoesNotFollowIsRefusedThoughLetThrough) {
+  // Let through, but the base stays put: the display shows a robot that does not move, and
+  // the person treats the drive as refused. Traced before the rule: a coupled push held the
+  // hand in between two shelf boards and the base crept 0.1 m in 150 s.
+  const Outcome held = drive_ahead(Answer::held_unseen);
+  EXPECT_FALSE(held.still_busy);
+  EXPECT_GE(held.onsets, 2);
+  EXPECT_LE(held.onsets, 5);
 }
 
 // A coupled-control participant asked to drive 1 m ahead by holding the hand past the region,
@@ -244,24 +267,33 @@ std::vector<Footprint> cleaning_middle() {
           Footprint{-1.3, -0.25, -1.0, 0.25}, Footprint{-0.435, -1.415, 0.435, -1.0}};
 }
 
+// One 10 ms tick of the robot as the controller moves it under the baseline touchpads at the
+// slow speeds (left pad: translation, right pad: rotation). `slide`: a drive instead moves the
+// base sideways in W, to and fro every 2 s, and never nearer (as the safety layer's slide
+// along furniture deflected drives beside the wall organizer, below).
+void follow_the_pads(const core::OperatorInput& input, core::RobotState& robot, bool slide = false,
+                     double t = 0.0) {
+  const core::Touchpad& drive = input.hands[core::index(core::Side::left)].touchpad;
+  const core::Touchpad& turn = input.hands[core::index(core::Side::right)].touchpad;
+  const double v = kController.base.translation_speed_slow * 0.01;
+  core::BaseOdometry& base = robot.odometry;
+  if (slide) {
+    if (drive.pressed) base.y += (std::fmod(t, 4.0) < 2.0 ? v : -v);
+  } else {
+    const double vx = drive.pressed ? v * drive.y : 0.0, vy = drive.pressed ? -v * drive.x : 0.0;
+    base.x += vx * std::cos(base.yaw) - vy * std::sin(base.yaw);
+    base.y += vx * std::sin(base.yaw) + vy * std::cos(base.yaw);
+  }
+  if (turn.pressed) base.yaw -= kController.base.rotation_speed_slow * 0.01 * turn.x;
+}
+
 TEST(ParticipantBody, TheApproachAfterADetourIsJudgedFromTheDetour) {
   // Traced (seed 3, participant 4): beside the high table, too near it to turn, asked to stand
   // a quarter turn round 0.13 m away (bottle_2's stand at the low table). The participant backs
   // into the open, turns there and drives to the stand one axis at a time. The first axis took
   // 0.3 m without coming nearer than the stand had been before the detour, and the body move
-  // was given up 0.19 m short. The robot here follows the baseline touchpads at the slow
-  // speeds (left pad: translation, right pad: rotation), as the controller would move it.
+  // was given up 0.19 m short. The robot here follows the baseline touchpads.
   core::OperatorInput last;
-  const auto follow_the_pads = [&last](core::RobotState& robot) {
-    const core::Touchpad& drive = last.hands[core::index(core::Side::left)].touchpad;
-    const core::Touchpad& turn = last.hands[core::index(core::Side::right)].touchpad;
-    const double v = kController.base.translation_speed_slow * 0.01;
-    const double vx = drive.pressed ? v * drive.y : 0.0, vy = drive.pressed ? -v * drive.x : 0.0;
-    core::BaseOdometry& base = robot.odometry;
-    base.x += vx * std::cos(base.yaw) - vy * std::sin(base.yaw);
-    base.y += vx * std::sin(base.yaw) + vy * std::cos(base.yaw);
-    if (turn.pressed) base.yaw -= kController.base.rotation_speed_slow * 0.01 * turn.x;
-  };
   BodyRig r(5);
   r.body.set_furniture(cleaning_middle());
   r.robot.odometry = {.x = 0.0, .y = 0.24, .yaw = 0.74};
@@ -274,7 +306,7 @@ TEST(ParticipantBody, TheApproachAfterADetourIsJudgedFromTheDetour) {
     last = r.write(t);
     core::SafetyReport safety;
     safety.speed.mode = core::BaseSpeedMode::slow;
-    follow_the_pads(r.robot);
+    follow_the_pads(last, r.robot);
     r.body.begin_tick(t, r.robot, &safety, modes, r.hand);
     farthest = std::max(farthest,
                         std::hypot(r.robot.odometry.x - stand[0], r.robot.odometry.y - stand[1]));
@@ -283,6 +315,70 @@ TEST(ParticipantBody, TheApproachAfterADetourIsJudgedFromTheDetour) {
   EXPECT_FALSE(r.body.busy());
   EXPECT_LT(std::hypot(r.robot.odometry.x - stand[0], r.robot.odometry.y - stand[1]), 0.1)
       << "stood at " << r.robot.odometry.x << ", " << r.robot.odometry.y;
+}
+
+// Whether a coupled-control participant carrying in the right hand, asked to stand to its left
+// (a sideways push would hold the loaded hand past the region's far edge, across the body),
+// turns to face the way there first.
+bool faces_the_way(std::vector<Footprint> furniture, const core::BaseOdometry& from,
+                   const std::array<double, 3>& stand) {
+  BodyRig r(5);
+  r.body.set_furniture(std::move(furniture));
+  r.body.set_carrying(true);
+  r.robot.odometry = from;
+  r.body.start(stand, 0.0);
+  const core::ChannelModes modes = core::all_channels(core::ChannelMode::coupled);
+  for (int k = 0; k < 500; ++k) {
+    const double t = 0.01 * k;
+    (void)r.write(t);
+    core::SafetyReport safety;
+    safety.speed.mode = core::BaseSpeedMode::slow;
+    r.body.begin_tick(t, r.robot, &safety, modes, r.hand);
+    if (r.body.heading()) return true;
+  }
+  return false;
+}
+
+TEST(ParticipantBody, TheWayIsFacedOnlyToAStandWhereTheBaseCanTurnBack) {
+  // Traced (seed 1, participants 6 and 10; mirrored here for the right hand): in the open,
+  // asked to stand 0.47 m away at the wall organizer, to the side of the free hand. The
+  // participant faced the way and drove there; beside the organizer and the low table the
+  // base could not turn back to face the organizer (every turn there was held), the bottle
+  // was put in reaching sideways, and it fell.
+  const core::BaseOdometry open{.x = -0.17, .y = 0.04, .yaw = 3.14159};
+  const std::array<double, 3> organizer_stand{-0.41, -0.36, 3.14159};
+  EXPECT_FALSE(faces_the_way(cleaning_middle(), open, organizer_stand));
+  // The same move in an empty room: face the way, drive forward, turn at the stand.
+  EXPECT_TRUE(faces_the_way({}, open, organizer_stand));
+}
+
+TEST(ParticipantBody, AWayFacedThatComesNoNearerEndsTurnedToTheStandsHeading) {
+  // Asked to stand 1 m behind, the participant turns to face the way and drives; the drive
+  // slides the base to and fro and never nearer, and after 0.3 m of it the body move is given
+  // up. Facing the way, the person then turns to what the stand faces before reaching from
+  // there. Before, they reached from where they were, turned half round from the stand.
+  core::OperatorInput last;
+  BodyRig r(5);
+  const std::array<double, 3> behind{-1.0, 0.0, 0.0};
+  r.body.start(behind, 0.0);
+  const core::ChannelModes modes = core::all_channels(core::ChannelMode::baseline);
+  bool faced_the_way = false;
+  int k = 0;
+  for (; k < 12000 && r.body.busy(); ++k) {
+    const double t = 0.01 * k;
+    last = r.write(t);
+    core::SafetyReport safety;
+    safety.speed.mode = core::BaseSpeedMode::slow;
+    follow_the_pads(last, r.robot, true, t);
+    r.body.begin_tick(t, r.robot, &safety, modes, r.hand);
+    faced_the_way = faced_the_way || std::abs(std::remainder(r.robot.odometry.yaw, 6.28319)) > 3.0;
+  }
+  EXPECT_TRUE(faced_the_way);
+  EXPECT_FALSE(r.body.busy()) << "still busy after " << 0.01 * k << " s";
+  EXPECT_GT(std::hypot(r.robot.odometry.x - behind[0], r.robot.odometry.y - behind[1]), 0.9)
+      << "the drive should not have got nearer";
+  EXPECT_LT(std::abs(std::remainder(r.robot.odometry.yaw, 6.28319)), 0.15)
+      << "yaw " << r.robot.odometry.yaw;
 }
 
 // A coupled-control participant asked to raise the torso by `raise` (the hand's comfortable

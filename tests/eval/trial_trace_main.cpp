@@ -7,7 +7,8 @@
 //   e.g. trial_trace organizing coupled 3
 // BODYFOLLOW_TRACE_CONTACTS=<step> (e.g. grasp, back_off) also prints the object's contacts
 // during that step of the participant's plan; BODYFOLLOW_TRACE_OBJECT=<name> those of another
-// object instead (bottle_2 while the arm goes home from the cloth).
+// object instead (bottle_2 while the arm goes home from the cloth); BODYFOLLOW_TRACE_STAND=1
+// where the body is driving (its stand, detour and heading).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -20,6 +21,7 @@
 
 #include <Eigen/Geometry>
 
+#include "bodyfollow/eval/participant_body.hpp"
 #include "bodyfollow/eval/participant_profile.hpp"
 #include "bodyfollow/eval/study_protocol.hpp"
 #include "bodyfollow/eval/trial_runner_loop.hpp"
@@ -174,6 +176,19 @@ int main(int argc, char** argv) {
         safety.torso.down_blocked ? " down_blocked" : "",
         static_cast<int>(safety.arms[1 - side].end_effector.contact),
         safety.arms[1 - side].end_effector.box);
+    if (std::getenv("BODYFOLLOW_TRACE_STAND")) {
+      // Where the body is driving: its stand, the detour on the way, the heading faced (W).
+      const eval::ParticipantBody& body = loop.participant().body();
+      if (body.stand()) {
+        std::printf("      stand %5.2f %5.2f %5.2f", (*body.stand())[0], (*body.stand())[1],
+                    (*body.stand())[2]);
+        if (body.detour()) {
+          std::printf(" detour %5.2f %5.2f", (*body.detour())[0], (*body.detour())[1]);
+        }
+        if (body.heading()) std::printf(" heading %5.2f", *body.heading());
+        std::printf("\n");
+      }
+    }
     if (std::getenv("BODYFOLLOW_TRACE_JOINTS")) {
       // The participant's arm: measured joints, then the targets sent to the port.
       std::printf("      q");

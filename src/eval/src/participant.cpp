@@ -97,8 +97,13 @@ constexpr double kPinchLift = 0.12;     // m: the hanging cloth (0.24 m) clears 
 constexpr double kPinchBack = 0.20;     // m toward the body before the base moves
 constexpr double kPinchRelease = 0.28;  // m the pinched edge is let go above the target floor
 constexpr double kPinchLateral = 0.15;  // m the cloth lies to the hand's side at the stand
-constexpr int kMaxCorrections = 8;      // re-aims of one waypoint before moving the body
-constexpr int kMaxBodyRetries = 3;      // body re-positionings for one waypoint
+// A grasp is seen to have missed when the object has not come up this much (m) while the hand
+// rose at least twice as much (it lifts 4-12 cm); the hand opens and takes it again from the
+// pre-grasp, this many times before the person gives up on the object (our choices).
+constexpr double kSeenLifted = 0.01;
+constexpr int kMaxRegrasps = 2;
+constexpr int kMaxCorrections = 8;  // re-aims of one waypoint before moving the body
+constexpr int kMaxBodyRetries = 3;  // body re-positionings for one waypoint
 
 // How the hand takes one waypoint (hand_to).
 struct Aim {
@@ -192,8 +197,11 @@ struct SimulatedParticipant::State {
   double ready_at = 0.0;  // s: the reaction to the last event is over
   int corrections = 0;
   int body_retries = 0;
-  bool rehomed = false;  // this waypoint: the stuck arm was sent home and taken again
-  bool retake = false;   // ... and is still to be taken again (the grip pressed)
+  int regrasps = 0;             // this object: grasps taken again after a miss
+  double grasped_z = 0.0;       // W: the object's bottom when the hand closed on it
+  double grasped_hand_z = 0.0;  // B: the end effector's height then
+  bool rehomed = false;         // this waypoint: the stuck arm was sent home and taken again
+  bool retake = false;          // ... and is still to be taken again (the grip pressed)
   bool waypoint_set = false;
   bool place_planned = false;  // stow: the place and its stand are chosen
   // The homed grasp frames, B, torso at 0 (none: not given, the arm is homed from the withdraw).
@@ -470,6 +478,10 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
         if (!s.waypoint_set) {
           s.hand.press_trigger(t);
           s.waypoint_set = true;
+          if (s.step == Step::close) {
+            s.grasped_z = object.z;
+            s.grasped_hand_z = robot.arms[core::index(s.side)].X_B_EE.p.z;
+          }
         } else if (t - s.step_started >= kGripperWait) {
           s.enter(s.step == Step::close ? Step::lift : Step::back_off, t);
         }
@@ -479,6 +491,22 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
                 {.best_effort = true, .loose = kLoose});
         break;
       case Step::pull_back:
+        if (!s.waypoint_set && object.z < s.grasped_z + kSeenLifted &&
+            robot.arms[core::index(s.side)].X_B_EE.p.z > s.grasped_hand_z + 2.0 * kSeenLifted) {
+          // The object stayed where it was as the hand rose (the display shows it): the
+          // grasp missed. Traced: a cloth pinch closed beside the particle, and the empty hand
+          // was carried to the low table and "placed" there; the trial ended with the cloth
+          // on the high table. Open, and take it again from the pre-grasp.
+          if (s.regrasps >= kMaxRegrasps) {
+            s.failure = "gave_up:" + task.object + " grasp missed";
+            break;
+          }
+          ++s.regrasps;
+          s.hand.press_trigger(t);
+          s.enter(Step::pre_grasp, t);
+          s.ready_at = t + kGripperWait + sample_simple_reaction_s(s.profile, s.rng);
+          break;
+        }
         // From under a board: until the fingertips are clear of its front edge; the cloth:
         // off the table, so that it hangs clear of everything when the base turns.
         hand_to({s.grasp_W.x - pull * s.approach.x, s.grasp_W.y - pull * s.approach.y,
@@ -609,6 +637,7 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
         break;
       case Step::next:
         ++s.current;
+        s.regrasps = 0;
         s.enter(Step::look, t);
         s.ready_at = t + sample_simple_reaction_s(s.profile, s.rng);
         if (s.interface == "choice") {
@@ -643,6 +672,9 @@ const std::vector<ObjectTask>& SimulatedParticipant::plan() const {
 }
 std::string_view SimulatedParticipant::body_motion() const {
   return s_->body.motion();
+}
+const ParticipantBody& SimulatedParticipant::body() const {
+  return s_->body;
 }
 core::Side SimulatedParticipant::hand() const {
   return s_->side;

@@ -202,6 +202,7 @@ void ParticipantBody::start(const std::array<double, 3>& pose, double t) {
   refused_rest_x_ = std::numeric_limits<double>::infinity();
   detour_.reset();
   drive_first_ = false;
+  turn_here_ = false;
   heading_.reset();
   motion_ = Motion::none;
   ready_at_ = t;
@@ -228,6 +229,7 @@ void ParticipantBody::nudge_toward(const core::Vec3& goal_B, const core::RobotSt
   reset_headway();
   detour_.reset();
   heading_.reset();
+  turn_here_ = false;
   motion_ = Motion::none;
   ready_at_ = t;
 }
@@ -265,9 +267,19 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
   if (!busy() && torso_goal_ < 0.0) return;
   if (goal_ && !making_headway(robot.odometry)) {
     // Moving without getting nearer: stand here; the task plan reaches from here or moves
-    // the body again. A pushing hand comes back in.
+    // the body again. A pushing hand comes back in. Facing the way, the person still turns
+    // to face what the stand faces: the rest of the way is the hand's, reaching ahead
+    // (traced: seed 1, participants 6 and 10 stood 0.1-0.2 m short of the wall organizer's
+    // stand, turned 1 rad from it, and dropped bottle_2 reaching for the organizer sideways).
+    const std::optional<double> stand_yaw =
+        heading_ && !detour_ ? std::optional<double>((*goal_)[2]) : std::nullopt;
     stand_here();
     if (motion_ == Motion::push) end_push(t, robot, hand, rest_B_);
+    if (stand_yaw && std::abs(wrap(*stand_yaw - robot.odometry.yaw)) > kYawTolerance) {
+      goal_ = std::array<double, 3>{robot.odometry.x, robot.odometry.y, *stand_yaw};
+      turn_here_ = true;
+      reset_headway();
+    }
     if (!busy()) return;
   }
   const std::array<double, 3> goal =
@@ -424,7 +436,10 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
 
   const double distance = std::hypot(e[0], e[1]);
   if (heading_ && distance <= kDriveTolerance) {
-    heading_.reset();  // there: now the standing pose's own heading
+    // There: now the standing pose's own heading, turned to on the spot (stepping into the
+    // open to turn would start the way there again).
+    heading_.reset();
+    turn_here_ = true;
     return;
   }
   // Far and mostly behind: face the way first, as a person walks forward across a room; and
@@ -439,9 +454,9 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
   const bool crossing_loaded = carrying_ && coupled(modes.base_sideways) &&
                                distance > kDriveTolerance && std::abs(e[1]) > std::abs(e[0]) &&
                                e[1] * hand_side < 0.0;
-  if (!detour_ && !heading_ &&
+  if (!detour_ && !heading_ && !turn_here_ &&
       (((distance > kFaceTheWay || backing_loaded) && e[0] < -0.5 * distance) || crossing_loaded) &&
-      rotation_free(robot.odometry.x, robot.odometry.y)) {
+      rotation_free(robot.odometry.x, robot.odometry.y) && rotation_free(goal[0], goal[1])) {
     heading_ = std::atan2(wy, wx);
     return;
   }
@@ -452,7 +467,8 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
   if (turn && distance > kDriveTolerance &&
       (drive_first_ || (cramped && rotation_free(goal[0], goal[1])))) {
     turn = false;
-  } else if (const auto open = cramped ? open_spot(robot.odometry, goal) : std::nullopt) {
+  } else if (const auto open =
+                 cramped && !turn_here_ ? open_spot(robot.odometry, goal) : std::nullopt) {
     detour_ = open;  // step into the open to turn there
     return;
   }
@@ -553,7 +569,17 @@ void ParticipantBody::see_safety(double t, const core::SafetyReport& safety,
                      : push_axis_ == 0 ? safety.base.commanded.vx
                                        : safety.base.commanded.vy;
   const bool held = asked * sign > 0.0 && let * sign < kRefusedShare * asked * sign;
-  const bool refused = (driving || turning) && (blocked || held);
+  if (driving) {
+    const core::BaseOdometry& base = robot_.odometry;
+    if (stall_watched_) {
+      stall_.observe(base.x, base.y, t,
+                     std::hypot(safety.base.commanded.vx, safety.base.commanded.vy));
+    } else {
+      stall_.begin(base.x, base.y, t);
+    }
+  }
+  stall_watched_ = driving;
+  const bool refused = (driving || turning) && (blocked || held || (driving && stall_.stalled()));
   if (!refused) {
     refused_since_ = -1.0;
   } else if (refused_since_ < 0.0) {

@@ -26,6 +26,8 @@
 
 namespace bodyfollow::eval {
 
+class ParticipantBody;
+
 // What the participant sees this tick.
 struct ParticipantView {
   double t = 0.0;
@@ -74,6 +76,8 @@ class SimulatedParticipant {
   [[nodiscard]] std::string_view activity() const;
   // The body motion in progress (ParticipantBody::motion), for traces.
   [[nodiscard]] std::string_view body_motion() const;
+  // The body's drive (stand, detour, heading), for traces.
+  [[nodiscard]] const ParticipantBody& body() const;
   // The hand operating the current object.
   [[nodiscard]] core::Side hand() const;
 

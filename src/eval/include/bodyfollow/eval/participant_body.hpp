@@ -18,6 +18,7 @@
 #include "bodyfollow/core/operator_input.hpp"
 #include "bodyfollow/core/robot_state.hpp"
 #include "bodyfollow/core/safety_report.hpp"
+#include "bodyfollow/eval/base_stall.hpp"
 #include "bodyfollow/eval/human_head_turn.hpp"
 #include "bodyfollow/eval/human_touchpad.hpp"
 #include "bodyfollow/eval/human_tremor.hpp"
@@ -73,6 +74,11 @@ class ParticipantBody {
 
   // The body motion in progress ("none", "pad_turn", "push", ...), for traces.
   [[nodiscard]] std::string_view motion() const;
+  // The standing pose driven to, the detour taken on the way and the heading faced while
+  // driving (all W), for traces.
+  [[nodiscard]] const std::optional<std::array<double, 3>>& stand() const { return goal_; }
+  [[nodiscard]] const std::optional<std::array<double, 3>>& detour() const { return detour_; }
+  [[nodiscard]] const std::optional<double>& heading() const { return heading_; }
 
   // Headset and both touchpads this tick.
   void write(double t, core::OperatorInput& input, HeadNoise& noise);
@@ -127,6 +133,12 @@ class ParticipantBody {
   // how often this body move: drives (a refused forward push also raises the hand) and turns
   // are counted apart, each up to kMaxRefusals.
   double refused_since_ = -1.0;
+  // A drive the base does not follow though the safety layer lets it through (held by
+  // something it does not watch, such as the arm against a shelf): refused like the others.
+  // Windows of 2 cm of let-through motion; under a quarter of it moved is a stall (our choices:
+  // a damped drive near furniture still moves as let through, a held one hardly at all).
+  BaseStall stall_{0.02, 0.25};
+  bool stall_watched_ = false;  // a drive was being watched for a stall last tick
   int refused_drives_ = 0;
   int refused_turns_ = 0;
   // B: how far out the hand rests after a refusal (+inf: no refusal moved it yet)
@@ -134,7 +146,8 @@ class ParticipantBody {
   core::RobotState robot_;
   std::optional<std::array<double, 3>> goal_;
   std::optional<std::array<double, 3>> detour_;  // backing away to turn in the open
-  bool drive_first_ = false;       // a turn refused here: drive to the stand as turned, turn there
+  bool drive_first_ = false;  // a turn refused here: drive to the stand as turned, turn there
+  bool turn_here_ = false;    // the way faced, now turning to the stand's heading where it stands
   std::optional<double> heading_;  // facing the way to a far goal (W yaw) while driving there
   double torso_goal_ = -1.0;       // baseline torso presses pending (< 0: none)
   Motion motion_ = Motion::none;
