@@ -454,6 +454,9 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
   const bool crossing_loaded = carrying_ && coupled(modes.base_sideways) &&
                                distance > kDriveTolerance && std::abs(e[1]) > std::abs(e[0]) &&
                                e[1] * hand_side < 0.0;
+  // Only with room to turn here and at the stand: where the turn back to the stand's heading
+  // is held, the robot ends up reaching sideways from beside its stand (traced: the wall
+  // organizer's stand, beside the low table).
   if (!detour_ && !heading_ && !turn_here_ &&
       (((distance > kFaceTheWay || backing_loaded) && e[0] < -0.5 * distance) || crossing_loaded) &&
       rotation_free(robot.odometry.x, robot.odometry.y) && rotation_free(goal[0], goal[1])) {
@@ -569,6 +572,7 @@ void ParticipantBody::see_safety(double t, const core::SafetyReport& safety,
                      : push_axis_ == 0 ? safety.base.commanded.vx
                                        : safety.base.commanded.vy;
   const bool held = asked * sign > 0.0 && let * sign < kRefusedShare * asked * sign;
+  // And a drive let through that the base does not follow (the display shows it standing).
   if (driving) {
     const core::BaseOdometry& base = robot_.odometry;
     if (stall_watched_) {
