@@ -20,6 +20,7 @@ bodyfollow_test(eval_tests
     participant_side_test.cpp
     participant_body_test.cpp
     participant_regrasp_test.cpp
+    base_stall_test.cpp
     torso_progress_test.cpp
   DEPENDS bodyfollow::eval)
 
