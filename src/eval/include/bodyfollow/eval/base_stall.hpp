@@ -1,8 +1,9 @@
 #pragma once
 // Whether a person sees the base follow a drive that the safety layer lets through. Something
 // the safety layer does not watch can hold the base: in a traced Phase II trial the pushing
-// hand, held past the region's front edge, went in between two shelf boards, the arm met the
-// shelf and the base crept 0.1 m in 150 s under a drive let through at 0.01 m/s. A person sees
+// hand, held past the region's front edge, went in between two shelf boards, and the base
+// crept 0.1 m in 150 s under a drive let through at 0.01 m/s (the arm against the shelf, most
+// likely; the contacts were not traced). A person sees
 // the robot stand still on the display and treats the drive as refused. Judged over windows
 // in which the let-through velocity would have moved the base `window` metres: a window in
 // which it moved under `share` of that is a stall.
