@@ -49,5 +49,16 @@ TEST(BaseStall, ANewDriveStartsUnjudged) {
   EXPECT_FALSE(stall.stalled());
 }
 
+TEST(BaseStall, WatchBeginsWithTheDriveAndForgetsItAfter) {
+  BaseStall stall(0.02, 0.25);
+  for (int k = 0; k <= 300; ++k) stall.watch(true, 0.0, 0.0, 0.01 * k, 0.03);
+  ASSERT_TRUE(stall.stalled());
+  stall.watch(false, 0.0, 0.0, 3.01, 0.0);  // no drive: nothing to judge
+  EXPECT_FALSE(stall.stalled());
+  // The next drive is watched from where it starts, not from where the last one did.
+  for (int k = 0; k <= 300; ++k) stall.watch(true, 0.03 * 0.01 * k, 0.0, 4.0 + 0.01 * k, 0.03);
+  EXPECT_FALSE(stall.stalled());
+}
+
 }  // namespace
 }  // namespace bodyfollow::eval

@@ -1,19 +1,16 @@
 // A grasp that misses (participant.cpp, Step::pull_back), without the simulator: the
 // participant reads only the view it is given. The view here is a robot that does what the
-// operator asks, exactly: the base stands where the participant drives it, and an active arm's
-// end effector moves by the controller's displacement since the grip (the clutch mapping of
-// the controller, torso fixed). The bottle either rises with the closed hand or stays where
-// it stood (the fingers closed beside it).
+// operator asks, exactly: the base stands where the participant drives it, and each arm's end
+// effector is where the project's own controller (core::Controller: the clutch, Algorithm 1)
+// puts its target, the torso fixed. The bottle either rises with the closed hand or stays
+// where it stood (the fingers closed beside it).
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cstdint>
 #include <string>
 
-#include <Eigen/Geometry>
-
-#include "bodyfollow/core/channel_modes.hpp"
-#include "bodyfollow/core/eigen_conversions.hpp"
+#include "bodyfollow/core/controller.hpp"
 #include "bodyfollow/eval/participant.hpp"
 #include "bodyfollow/eval/participant_body.hpp"
 
@@ -56,9 +53,8 @@ GraspOutcome grasp(bool bottle_rises) {
   robot.arms[core::index(core::Side::right)].X_B_EE.p.y = -0.2;
   std::array<sim::Vec3, 1> centre{sim::Vec3{0.75, 0.2, 0.82}};
   const std::array<std::uint8_t, 1> placed{0};
-  std::array<bool, core::kSideCount> active{}, grip_was{};
-  std::array<core::Pose, core::kSideCount> latch_C{}, latch_EE{};
-  bool closed = false, trigger_was = false;
+  core::Controller controller{core::ControllerConfig{}};
+  bool was_closed = false;
   double closed_at_z = 0.0;
   GraspOutcome out;
   for (int k = 0; k < 20000 && participant.failure().empty(); ++k) {
@@ -77,34 +73,21 @@ GraspOutcome grasp(bool bottle_rises) {
       const auto& stand = *participant.body().stand();
       robot.odometry = {.x = stand[0], .y = stand[1], .yaw = stand[2]};
     }
+    controller.set_modes(action.modes);
+    const core::StepResult step = controller.step(action.input, robot, core::Perception{}, view.t);
     for (const core::Side side : core::kSides) {
-      const std::size_t i = core::index(side);
-      const core::HandController& hand = action.input.hands[i];
-      if (hand.grip && !grip_was[i]) {
-        active[i] = !active[i];
-        latch_C[i] = hand.X_O_C;
-        latch_EE[i] = robot.arms[i].X_B_EE;
-      }
-      grip_was[i] = hand.grip;
-      if (active[i]) {
-        const Eigen::Vector3d p = core::to_eigen(latch_EE[i].p) + core::to_eigen(hand.X_O_C.p) -
-                                  core::to_eigen(latch_C[i].p);
-        const Eigen::Quaterniond q = core::to_eigen(hand.X_O_C.q) *
-                                     core::to_eigen(latch_C[i].q).conjugate() *
-                                     core::to_eigen(latch_EE[i].q);
-        robot.arms[i].X_B_EE = {core::to_vec3(p), core::to_quat(q.normalized())};
-      }
+      const core::ArmCommand& arm = step.commands.arms[core::index(side)];
+      if (arm.mode == core::ArmMode::active)
+        robot.arms[core::index(side)].X_B_EE = arm.X_B_EE_target;
     }
-    const core::HandController& hand = action.input.hands[core::index(participant.hand())];
-    const double hand_z = robot.arms[core::index(participant.hand())].X_B_EE.p.z;
-    if (hand.trigger && !trigger_was) {
-      closed = !closed;
-      if (closed) {
-        ++out.closes;
-        closed_at_z = hand_z;
-      }
+    const std::size_t hand = core::index(participant.hand());
+    const double hand_z = robot.arms[hand].X_B_EE.p.z;
+    const bool closed = step.commands.arms[hand].gripper == core::GripperCommand::closed;
+    if (closed && !was_closed) {
+      ++out.closes;
+      closed_at_z = hand_z;
     }
-    trigger_was = hand.trigger;
+    was_closed = closed;
     if (bottle_rises && closed) centre[0][2] = 0.82 + (hand_z - closed_at_z);
   }
   out.failure = participant.failure();

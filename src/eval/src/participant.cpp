@@ -7,6 +7,7 @@
 #include <numbers>
 #include <optional>
 #include <stdexcept>
+#include <string_view>
 
 #include "bodyfollow/core/eigen_conversions.hpp"
 #include "bodyfollow/eval/human_head_turn.hpp"
@@ -317,6 +318,10 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
   const bool holding = s.step >= Step::lift && s.step <= Step::lower;
   // The display shows this arm going home (after a menu press, until it is there).
   const bool arm_homing = view.arm_modes[core::index(s.side)] == core::ArmMode::homing;
+  // The plan found no way on with this object: "gave_up:<object> <why>".
+  const auto give_up = [&](std::string_view why) {
+    s.failure = "gave_up:" + task.object + " " + std::string(why);
+  };
   // A waypoint of the hand: reached, or re-aimed, or (unreachable from here) the body moves.
   const auto hand_to = [&](const core::Vec3& p_W, const core::Vec3& a_W, Step next,
                            const Aim& aim = {}) {
@@ -377,8 +382,7 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
       s.corrections = 0;
       s.waypoint_set = false;
     } else {
-      s.failure =
-          "gave_up:" + task.object + " " + std::string(kStepNames[static_cast<int>(s.step)]);
+      give_up(kStepNames[static_cast<int>(s.step)]);
     }
   };
 
@@ -498,7 +502,7 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
           // was carried to the low table and "placed" there; the trial ended with the cloth
           // on the high table. Open, and take it again from the pre-grasp.
           if (s.regrasps >= kMaxRegrasps) {
-            s.failure = "gave_up:" + task.object + " grasp missed";
+            give_up("grasp missed");
             break;
           }
           ++s.regrasps;

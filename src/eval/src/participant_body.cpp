@@ -573,17 +573,9 @@ void ParticipantBody::see_safety(double t, const core::SafetyReport& safety,
                                        : safety.base.commanded.vy;
   const bool held = asked * sign > 0.0 && let * sign < kRefusedShare * asked * sign;
   // And a drive let through that the base does not follow (the display shows it standing).
-  if (driving) {
-    const core::BaseOdometry& base = robot_.odometry;
-    if (stall_watched_) {
-      stall_.observe(base.x, base.y, t,
-                     std::hypot(safety.base.commanded.vx, safety.base.commanded.vy));
-    } else {
-      stall_.begin(base.x, base.y, t);
-    }
-  }
-  stall_watched_ = driving;
-  const bool refused = (driving || turning) && (blocked || held || (driving && stall_.stalled()));
+  stall_.watch(driving, robot_.odometry.x, robot_.odometry.y, t,
+               std::hypot(safety.base.commanded.vx, safety.base.commanded.vy));
+  const bool refused = (driving || turning) && (blocked || held || stall_.stalled());
   if (!refused) {
     refused_since_ = -1.0;
   } else if (refused_since_ < 0.0) {

@@ -33,6 +33,19 @@ class BaseStall {
     from_y_ = y;
     expected_ = 0.0;
   }
+  // One tick, driving or not: a drive's first tick begins the watch, its later ticks are
+  // observed, and with no drive there is nothing to judge (not stalled).
+  void watch(bool driving, double x, double y, double t, double let_speed) {
+    if (!driving) {
+      watching_ = false;
+      stalled_ = false;
+    } else if (watching_) {
+      observe(x, y, t, let_speed);
+    } else {
+      begin(x, y, t);
+      watching_ = true;
+    }
+  }
   // Whether the last whole window was a stall.
   [[nodiscard]] bool stalled() const { return stalled_; }
 
@@ -44,6 +57,7 @@ class BaseStall {
   double last_t_ = 0.0;
   double expected_ = 0.0;
   bool stalled_ = false;
+  bool watching_ = false;  // watch(): a drive was being watched last tick
 };
 
 }  // namespace bodyfollow::eval

@@ -138,7 +138,6 @@ class ParticipantBody {
   // Windows of 2 cm of let-through motion; under a quarter of it moved is a stall (our choices:
   // a damped drive near furniture still moves as let through, a held one hardly at all).
   BaseStall stall_{0.02, 0.25};
-  bool stall_watched_ = false;  // a drive was being watched for a stall last tick
   int refused_drives_ = 0;
   int refused_turns_ = 0;
   // B: how far out the hand rests after a refusal (+inf: no refusal moved it yet)
