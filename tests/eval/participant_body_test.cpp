@@ -421,5 +421,29 @@ TEST(ParticipantBody, AShortCoupledTorsoRaiseIsPushedUntilTheTorsoIsSeenToRise) 
   EXPECT_FALSE(long_raise.still_busy);
 }
 
+// A coupled-control participant asked to lower the torso by 0.10 m (looking down, eq. 2)
+// while the torso stays where it is, as when the safety layer holds it above something under
+// an arm. Before, the person looked down for the rest of the trial (traced: 535 s of it, then
+// time_out:bottle_2 go_to_object); now they look up again after their patience.
+TEST(ParticipantBody, ALookDownTheTorsoDoesNotFollowEndsAfterThePatience) {
+  BodyRig r(11);
+  r.robot.torso = 0.25;
+  const core::ChannelModes modes = core::all_channels(core::ChannelMode::coupled);
+  core::SafetyReport safety;
+  safety.torso.down_blocked = true;
+  r.body.begin_tick(0.0, r.robot, &safety, modes, r.hand);
+  r.body.raise_for(ParticipantBody::hand_low(r.robot.torso) - 0.10);
+  double tilted_s = 0.0;
+  for (int k = 1; k < 6000; ++k) {
+    const double t = 0.01 * k;
+    (void)r.write(t);
+    r.body.begin_tick(t, r.robot, &safety, modes, r.hand);
+    if (r.body.motion() == "gaze_tilt") tilted_s += 0.01;
+  }
+  EXPECT_GE(tilted_s, 2.5);  // looked down for a while
+  EXPECT_LE(tilted_s, 5.0);  // but not for the whole minute
+  EXPECT_FALSE(r.body.busy());
+}
+
 }  // namespace
 }  // namespace bodyfollow::eval

@@ -345,6 +345,12 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
         hand.reach(lowered, t + sample_simple_reaction_s(profile_, rng_), robot);
         motion_ = Motion::none;
         ready_at_ = t + 0.5;
+      } else if (tilt_progress_.still_for(t) > kLiftPatience) {
+        // Nor does it sink for any reason the person can undo (the safety layer holds the
+        // torso above something under an arm): they look up again and work from this height.
+        // Traced: seed 3, participant 1 looked down at bottle_2's table for the last 535 s of
+        // the trial, the torso held at 0.23 m (time_out:bottle_2 go_to_object).
+        end_torso_motion(t);
       }
       return;
     }
