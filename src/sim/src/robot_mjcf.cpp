@@ -275,9 +275,13 @@ std::string generate_robot_mjcf(const std::filesystem::path& urdf_path) {
       // which cost it a third of its step (docs/simulation.md, "Benchmark"). The Newton
       // solver stops at a relative improvement of 1e-6 instead of MuJoCo's 1e-8: a tenth
       // less CPU per simulated second in a cleaning trial, the same study outcomes and the
-      // same scripted grasps (docs/simulation.md, "Solver tolerance").
+      // same scripted grasps (docs/simulation.md, "Solver tolerance"). impratio 30 (was 10):
+      // MuJoCo's ratio of frictional to normal constraint impedance; the harder friction lets a
+      // held object creep less under a steady load (with 10, the pinched cloth particle slid out
+      // of the pads within seconds of the whole cloth hanging from it; docs/simulation.md,
+      // "Cloth: the pinch grasp").
       << "  <option timestep=\"0.002\" integrator=\"Euler\" cone=\"elliptic\" "
-         "impratio=\"10\" jacobian=\"sparse\" tolerance=\"1e-6\"/>\n"
+         "impratio=\"30\" jacobian=\"sparse\" tolerance=\"1e-6\"/>\n"
       << "  <size njmax=\"1500\" nconmax=\"300\"/>\n"
       << "  <visual>\n"
       << "    <global offwidth=\"" << kHeadCameraWidth << "\" offheight=\"" << kHeadCameraHeight
