@@ -445,5 +445,31 @@ TEST(ParticipantBody, ALookDownTheTorsoDoesNotFollowEndsAfterThePatience) {
   EXPECT_FALSE(r.body.busy());
 }
 
+// The same on the touchpad: a baseline participant asked to lower the torso by 0.10 m while
+// it stays where it is. Before, torso-down was pressed again every second or two for as long
+// as the trial lasted (traced: about 300 presses, then a time-out).
+TEST(ParticipantBody, TorsoPressesTheTorsoDoesNotFollowEndAfterAFew) {
+  BodyRig r(5);
+  r.robot.torso = 0.25;
+  const core::ChannelModes modes = core::all_channels(core::ChannelMode::baseline);
+  core::SafetyReport safety;
+  safety.torso.down_blocked = true;
+  r.body.begin_tick(0.0, r.robot, &safety, modes, r.hand);
+  r.body.raise_for(ParticipantBody::hand_low(r.robot.torso) - 0.10);
+  int presses = 0;
+  bool was_pressed = false;
+  for (int k = 1; k < 6000; ++k) {
+    const double t = 0.01 * k;
+    const core::OperatorInput input = r.write(t);
+    const bool pressed = input.hands[core::index(core::Side::right)].touchpad.pressed;
+    if (pressed && !was_pressed) ++presses;
+    was_pressed = pressed;
+    r.body.begin_tick(t, r.robot, &safety, modes, r.hand);
+  }
+  EXPECT_GE(presses, 2);  // tried more than once
+  EXPECT_LE(presses, 3);  // then stopped
+  EXPECT_FALSE(r.body.busy());
+}
+
 }  // namespace
 }  // namespace bodyfollow::eval

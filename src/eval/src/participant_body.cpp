@@ -27,7 +27,8 @@ constexpr double kClearOfFurniture = 0.25;
 constexpr double kPullIn = 0.15;  // m: at most this far in at a time (a held object swings)
 // m higher a push goes after an elbow alert ended the last one, and per refused forward push.
 constexpr double kRaiseAfterBlock = 0.07;
-constexpr int kMaxRefusals = 3;  // per body move: refused drives, refused turns, blocked pushes
+constexpr int kMaxRefusals = 3;  // per body move: refused drives, refused turns, blocked pushes;
+// and torso presses in a row the torso does not follow
 // A body move whose base has travelled kFruitlessTravel without coming kHeadway nearer its
 // stand is given up, and the person works from where the robot stands: drives and pushes that
 // the safety layer slows and deflects near furniture could otherwise undo each other for
@@ -238,11 +239,13 @@ void ParticipantBody::set_torso_goal(double torso) {
   const double goal =
       std::clamp(torso, controller_.torso.min_position, controller_.torso.max_position);
   if (std::abs(goal - robot_.torso) > 0.6 * controller_.torso.step) torso_goal_ = goal;
+  still_presses_ = 0;
 }
 
 void ParticipantBody::end_torso_motion(double t) {
   motion_ = Motion::none;
   torso_goal_ = -1.0;
+  still_presses_ = 0;
   ready_at_ = t + 0.5;
 }
 
@@ -430,6 +433,19 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
       return;
     }
     if (!coupled(modes.torso) && std::abs(d) > 0.6 * controller_.torso.step) {
+      // Presses the torso does not follow (the safety layer holds it; the display shows it
+      // blocked) end after as many as a refused drive gets, and the person works from this
+      // height. Traced under the no-slip physics tried (docs/study.md): seed 3, participant 4
+      // pressed torso-down about 300 times at bottle_2's table until the trial timed out.
+      if (still_presses_ == 0 || std::abs(robot.torso - press_from_) >= kSeenToRise) {
+        press_from_ = robot.torso;
+        still_presses_ = 0;
+      }
+      if (still_presses_ >= kMaxRefusals) {
+        end_torso_motion(t);
+        return;
+      }
+      ++still_presses_;
       right_pad_ = plan_pad_press(profile_, d > 0.0 ? kPadUp : kPadDown, kRightPadAlternatives, 0.0,
                                   t, rng_);
       motion_ = Motion::pad_torso;

@@ -149,6 +149,8 @@ class ParticipantBody {
   bool turn_here_ = false;    // the way faced, now turning to the stand's heading where it stands
   std::optional<double> heading_;  // facing the way to a far goal (W yaw) while driving there
   double torso_goal_ = -1.0;       // baseline torso presses pending (< 0: none)
+  int still_presses_ = 0;          // torso presses since it was last seen to move ...
+  double press_from_ = 0.0;        // ... from this height (m)
   Motion motion_ = Motion::none;
   int push_axis_ = 0;
   double push_sign_ = 0.0;
