@@ -421,54 +421,56 @@ TEST(ParticipantBody, AShortCoupledTorsoRaiseIsPushedUntilTheTorsoIsSeenToRise) 
   EXPECT_FALSE(long_raise.still_busy);
 }
 
-// A coupled-control participant asked to lower the torso by 0.10 m (looking down, eq. 2)
-// while the torso stays where it is, as when the safety layer holds it above something under
-// an arm. Before, the person looked down for the rest of the trial (traced: 535 s of it, then
-// time_out:bottle_2 go_to_object); now they look up again after their patience.
-TEST(ParticipantBody, ALookDownTheTorsoDoesNotFollowEndsAfterThePatience) {
-  BodyRig r(11);
-  r.robot.torso = 0.25;
-  const core::ChannelModes modes = core::all_channels(core::ChannelMode::coupled);
-  core::SafetyReport safety;
-  safety.torso.down_blocked = true;
-  r.body.begin_tick(0.0, r.robot, &safety, modes, r.hand);
-  r.body.raise_for(ParticipantBody::hand_low(r.robot.torso) - 0.10);
+// A participant (profile `seed`, every channel in `mode`) asked to lower the torso by 0.10 m
+// while it stays where it is, as when the safety layer holds it above something under an arm
+// (the display shows it blocked). A minute at 100 Hz: how long the gaze was tilted down, how
+// many times the right touchpad was pressed, and whether the body was still busy.
+struct HeldTorsoOutcome {
   double tilted_s = 0.0;
-  for (int k = 1; k < 6000; ++k) {
-    const double t = 0.01 * k;
-    (void)r.write(t);
-    r.body.begin_tick(t, r.robot, &safety, modes, r.hand);
-    if (r.body.motion() == "gaze_tilt") tilted_s += 0.01;
-  }
-  EXPECT_GE(tilted_s, 2.5);  // looked down for a while
-  EXPECT_LE(tilted_s, 5.0);  // but not for the whole minute
-  EXPECT_FALSE(r.body.busy());
-}
+  int presses = 0;
+  bool still_busy = false;
+};
 
-// The same on the touchpad: a baseline participant asked to lower the torso by 0.10 m while
-// it stays where it is. Before, torso-down was pressed again every second or two for as long
-// as the trial lasted (traced: about 300 presses, then a time-out).
-TEST(ParticipantBody, TorsoPressesTheTorsoDoesNotFollowEndAfterAFew) {
-  BodyRig r(5);
+HeldTorsoOutcome lower_a_held_torso(std::uint64_t seed, core::ChannelMode mode) {
+  BodyRig r(seed);
   r.robot.torso = 0.25;
-  const core::ChannelModes modes = core::all_channels(core::ChannelMode::baseline);
+  const core::ChannelModes modes = core::all_channels(mode);
   core::SafetyReport safety;
   safety.torso.down_blocked = true;
   r.body.begin_tick(0.0, r.robot, &safety, modes, r.hand);
   r.body.raise_for(ParticipantBody::hand_low(r.robot.torso) - 0.10);
-  int presses = 0;
+  HeldTorsoOutcome out;
   bool was_pressed = false;
   for (int k = 1; k < 6000; ++k) {
     const double t = 0.01 * k;
     const core::OperatorInput input = r.write(t);
     const bool pressed = input.hands[core::index(core::Side::right)].touchpad.pressed;
-    if (pressed && !was_pressed) ++presses;
+    if (pressed && !was_pressed) ++out.presses;
     was_pressed = pressed;
     r.body.begin_tick(t, r.robot, &safety, modes, r.hand);
+    if (r.body.motion() == "gaze_tilt") out.tilted_s += 0.01;
   }
-  EXPECT_GE(presses, 2);  // tried more than once
-  EXPECT_LE(presses, 3);  // then stopped
-  EXPECT_FALSE(r.body.busy());
+  out.still_busy = r.body.busy();
+  return out;
+}
+
+// Coupled, the torso is lowered by looking down (eq. 2). Before, the person looked down for
+// the rest of the trial (traced: 535 s of it, then time_out:bottle_2 go_to_object); now they
+// look up again after their patience.
+TEST(ParticipantBody, ALookDownTheTorsoDoesNotFollowEndsAfterThePatience) {
+  const HeldTorsoOutcome out = lower_a_held_torso(11, core::ChannelMode::coupled);
+  EXPECT_GE(out.tilted_s, 2.5);  // looked down for a while
+  EXPECT_LE(out.tilted_s, 5.0);  // but not for the whole minute
+  EXPECT_FALSE(out.still_busy);
+}
+
+// Baseline, by torso-down presses. Before, they came every second or two for as long as the
+// trial lasted (traced: about 300 presses, then a time-out).
+TEST(ParticipantBody, TorsoPressesTheTorsoDoesNotFollowEndAfterAFew) {
+  const HeldTorsoOutcome out = lower_a_held_torso(5, core::ChannelMode::baseline);
+  EXPECT_GE(out.presses, 2);  // tried more than once
+  EXPECT_LE(out.presses, 3);  // then stopped
+  EXPECT_FALSE(out.still_busy);
 }
 
 }  // namespace
