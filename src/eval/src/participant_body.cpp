@@ -27,8 +27,9 @@ constexpr double kClearOfFurniture = 0.25;
 constexpr double kPullIn = 0.15;  // m: at most this far in at a time (a held object swings)
 // m higher a push goes after an elbow alert ended the last one, and per refused forward push.
 constexpr double kRaiseAfterBlock = 0.07;
-constexpr int kMaxRefusals = 3;  // per body move: refused drives, refused turns, blocked pushes;
-// and torso presses in a row the torso does not follow
+// Per body move: refused drives, refused turns, blocked pushes; and torso presses in a row
+// that the torso does not follow.
+constexpr int kMaxRefusals = 3;
 // A body move whose base has travelled kFruitlessTravel without coming kHeadway nearer its
 // stand is given up, and the person works from where the robot stands: drives and pushes that
 // the safety layer slows and deflects near furniture could otherwise undo each other for
@@ -337,22 +338,22 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
         return;
       }
       tilt_progress_.observe(robot.torso, t, kSeenToRise);
-      // Looking down and the torso does not sink: the display shows why, a held hand above the
-      // region's top raising it as fast (eq. 4 against eq. 2). The person brings that hand
-      // down inside the region and looks down again.
+      if (tilt_progress_.still_for(t) <= kLiftPatience) return;
+      // Looking down and the torso does not sink: the display shows why. A held hand above the
+      // region's top raises it as fast (eq. 4 against eq. 2): the person brings that hand down
+      // inside the region and looks down again. Otherwise (the safety layer holds the torso
+      // above something under an arm) they look up again and work from this height. Traced:
+      // seed 3, participant 1 looked down at bottle_2's table for the last 535 s of the trial,
+      // the torso held at 0.23 m (time_out:bottle_2 go_to_object).
       const core::Pose& ee = robot.arms[core::index(hand.side())].X_B_EE;
       const double top = controller_.manipulation_coupling.z_max;
-      if (tilt_progress_.still_for(t) > kLiftPatience && hand.active() && ee.p.z > top) {
+      if (hand.active() && ee.p.z > top) {
         core::Pose lowered = ee;
         lowered.p.z = top - kPushBeyond;
         hand.reach(lowered, t + sample_simple_reaction_s(profile_, rng_), robot);
         motion_ = Motion::none;
         ready_at_ = t + 0.5;
-      } else if (tilt_progress_.still_for(t) > kLiftPatience) {
-        // Nor does it sink for any reason the person can undo (the safety layer holds the
-        // torso above something under an arm): they look up again and work from this height.
-        // Traced: seed 3, participant 1 looked down at bottle_2's table for the last 535 s of
-        // the trial, the torso held at 0.23 m (time_out:bottle_2 go_to_object).
+      } else {
         end_torso_motion(t);
       }
       return;
