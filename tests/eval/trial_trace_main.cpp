@@ -8,7 +8,8 @@
 // BODYFOLLOW_TRACE_CONTACTS=<step> (e.g. grasp, back_off) also prints the object's contacts
 // during that step of the participant's plan; BODYFOLLOW_TRACE_OBJECT=<name> those of another
 // object instead (bottle_2 while the arm goes home from the cloth); BODYFOLLOW_TRACE_STAND=1
-// where the body is driving (its stand, detour and heading).
+// where the body is driving (its stand, detour and heading); BODYFOLLOW_TRACE_PARTICLES=<step>
+// the object's bodies (a cloth's particles) and the grasp frame as that step begins.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -93,6 +94,29 @@ void print_contacts(bodyfollow::eval::TrialLoop& loop, double t) {
   }
 }
 
+// The object's bodies (a cloth's particles) in W and the grasp frame, when a step begins:
+// where a pinch closes against where the particles lie.
+void print_particles(bodyfollow::eval::TrialLoop& loop, double t) {
+  using namespace bodyfollow;
+  const mjModel& m = loop.robot().model();
+  const mjData& d = loop.robot().data();
+  const auto& plan = loop.participant().plan();
+  const std::string& object = plan[std::min(loop.participant().current(), plan.size() - 1)].object;
+  const core::Side side = loop.participant().hand();
+  const core::Pose& ee = loop.last_tick().robot.arms[core::index(side)].X_B_EE;
+  const core::BaseOdometry& o = loop.last_tick().robot.odometry;
+  const double c = std::cos(o.yaw), s = std::sin(o.yaw);
+  std::printf("  particles %6.2f grasp frame W %.3f %.3f %.3f:", t, o.x + c * ee.p.x - s * ee.p.y,
+              o.y + s * ee.p.x + c * ee.p.y, ee.p.z);
+  for (int b = 0; b < m.nbody; ++b) {
+    const char* n = mj_id2name(&m, mjOBJ_BODY, b);
+    if (n == nullptr || std::string_view(n).substr(0, object.size()) != object) continue;
+    std::printf(" %s(%.3f %.3f %.3f)", n + object.size(), d.xpos[3 * b], d.xpos[3 * b + 1],
+                d.xpos[3 * b + 2]);
+  }
+  std::printf("\n");
+}
+
 // What an alerted elbow is near: (f)urniture or (l)aser point, its index, the clearance.
 std::string elbow_obstacle(const bodyfollow::core::ElbowReport& elbow) {
   if (!elbow.alert) return "";
@@ -129,6 +153,8 @@ int main(int argc, char** argv) {
   eval::TrialLoop loop(spec);
   const char* contacts_env = std::getenv("BODYFOLLOW_TRACE_CONTACTS");
   const std::string contacts = contacts_env ? std::string(contacts_env) + "/" : std::string();
+  const char* particles_env = std::getenv("BODYFOLLOW_TRACE_PARTICLES");
+  const std::string particles = particles_env ? std::string(particles_env) + "/" : std::string();
   std::string last_activity;
   double next_print = 0.0;
   std::printf(
@@ -142,6 +168,9 @@ int main(int argc, char** argv) {
     const std::string activity = std::string(loop.participant().activity()) + "/" +
                                  std::string(loop.participant().body_motion());
     if (!contacts.empty() && activity.rfind(contacts, 0) == 0) print_contacts(loop, t);
+    if (!particles.empty() && activity != last_activity && activity.rfind(particles, 0) == 0) {
+      print_particles(loop, t);
+    }
     if (t + 1e-9 < next_print && activity == last_activity) continue;
     next_print = t + period;
     last_activity = activity;

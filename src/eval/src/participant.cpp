@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string_view>
 
@@ -141,6 +143,20 @@ Eigen::Vector3d to_base(const core::BaseOdometry& base, const core::Vec3& p_W) {
 core::Vec3 to_world(const core::BaseOdometry& base, const Eigen::Vector3d& p_B) {
   return core::to_vec3(Eigen::Vector3d(base.x, base.y, 0.0) +
                        Eigen::AngleAxisd(base.yaw, Eigen::Vector3d::UnitZ()) * p_B);
+}
+
+// The point seen (a cloth particle) nearest to `p` horizontally, at p's height; p if none.
+core::Vec3 nearest_point_seen(std::span<const sim::Vec3> points, const core::Vec3& p) {
+  core::Vec3 best = p;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  for (const sim::Vec3& q : points) {
+    const double d2 = (q[0] - p.x) * (q[0] - p.x) + (q[1] - p.y) * (q[1] - p.y);
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best = {q[0], q[1], p.z};
+    }
+  }
+  return best;
 }
 
 }  // namespace
@@ -301,8 +317,16 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
   // safety.end_effectors.touch_clearance above it, where the pads cover the particle).
   const auto grasp_point = [&](const core::Vec3& a) {
     if (pinch) {
-      return core::Vec3{object.x - kClothEdge * a.x, object.y - kClothEdge * a.y,
-                        object.z + kPinchPadReach};
+      // The edge's particle where the near edge's middle would be on a flat cloth square to
+      // the approach. The person sees the cloth, so the pads go over the particle as it lies:
+      // turned 20 degrees, the middle one lay 4 cm off that point along the closing and the
+      // pinch closed beside it three times (traced: seed 1, participant 1).
+      core::Vec3 p{object.x - kClothEdge * a.x, object.y - kClothEdge * a.y,
+                   object.z + kPinchPadReach};
+      if (task.index < view.object_points.size()) {
+        p = nearest_point_seen(view.object_points[task.index], p);
+      }
+      return p;
     }
     return core::Vec3{object.x - kPadReach * a.x, object.y - kPadReach * a.y,
                       object.z + kGraspHeight};

@@ -1,9 +1,11 @@
 #include "bodyfollow/eval/trial_runner.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <span>
 #include <stdexcept>
 
 #include "bodyfollow/eval/session_log.hpp"
@@ -89,6 +91,9 @@ struct TrialLoop::State {
     }
     log = std::make_unique<SessionWriter>(spec.log_path, meta);
     placed.assign(scene.objects.size(), false);
+    for (std::size_t i = 0; i < monitor->object_count(); ++i) {
+      object_points[i] = monitor->object_points(i);
+    }
     start = session->time();
     subtask_start = 0.0;
   }
@@ -131,6 +136,8 @@ struct TrialLoop::State {
   TickRecord record;
   const session::SessionTick* tick = nullptr;
   std::vector<std::uint8_t> placed;  // per scene object
+  // Per scene object, its cloth particles in the monitor (which never moves them).
+  std::array<std::span<const sim::Vec3>, sim::TaskMonitor::kMaxObjects> object_points{};
   std::vector<SubtaskResult> subtasks;
   std::size_t handled = 0;
   double start = 0.0;
@@ -153,6 +160,7 @@ bool TrialLoop::step() {
   view.robot = s.session->observe();
   view.object_centres = s.monitor->object_positions();
   view.object_axes = s.monitor->object_axes();
+  view.object_points = {s.object_points.data(), s.monitor->object_count()};
   view.placed = s.placed;
   view.safety = s.tick != nullptr && s.tick->safety_applied ? &s.tick->safety : nullptr;
   if (s.tick != nullptr) {

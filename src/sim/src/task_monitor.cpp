@@ -72,6 +72,7 @@ TaskMonitor::TaskMonitor(const mjModel& model, const SceneDescription& scene,
     }
     objects_.push_back(o);
   }
+  particle_positions_.resize(particles_.size());
   for (std::size_t f = 0; f < kFingerBodies.size(); ++f) {
     const int b = body_id(model, kFingerBodies[f], "gripper finger");
     for (int g = 0; g < model.ngeom; ++g) {
@@ -124,6 +125,10 @@ void TaskMonitor::update(const mjData& data, double t) {
       touching_[static_cast<std::size_t>(o2)][static_cast<std::size_t>(f1)] = 1;
   }
 
+  for (std::size_t n = 0; n < particles_.size(); ++n) {
+    const mjtNum* p = data.xpos + 3 * particles_[n];
+    particle_positions_[n] = {p[0], p[1], p[2]};
+  }
   bool all_placed = !objects_.empty();
   for (std::size_t i = 0; i < objects_.size(); ++i) {
     Tracked& o = objects_[i];

@@ -32,8 +32,10 @@ class ParticipantBody;
 struct ParticipantView {
   double t = 0.0;
   core::RobotState robot;
-  std::span<const sim::Vec3> object_centres;   // task monitor, indexed as the scene's objects
-  std::span<const sim::Vec3> object_axes;      // each object's own axis, W (empty: upright)
+  std::span<const sim::Vec3> object_centres;  // task monitor, indexed as the scene's objects
+  std::span<const sim::Vec3> object_axes;     // each object's own axis, W (empty: upright)
+  // Per object, its cloth particles, W (empty: a rigid object, or not seen): the cloth's edge.
+  std::span<const std::span<const sim::Vec3>> object_points;
   std::span<const std::uint8_t> placed;        // per scene object: 1 once placed
   const core::SafetyReport* safety = nullptr;  // the last tick's (nullptr before the first)
   // Each arm's mode as the display shows it after the last tick (paused, active, homing).

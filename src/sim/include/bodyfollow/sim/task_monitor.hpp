@@ -87,6 +87,12 @@ class TaskMonitor {
   [[nodiscard]] std::span<const Vec3> object_axes() const {
     return {axes_.data(), objects_.size()};
   }
+  // World position of each particle of a cloth at the last update (empty for a rigid object):
+  // its edge, as the operator's display shows it.
+  [[nodiscard]] std::span<const Vec3> object_points(std::size_t object) const {
+    return {particle_positions_.data() + objects_[object].first_particle,
+            objects_[object].particle_count};
+  }
   [[nodiscard]] bool grasped(std::size_t object) const { return objects_[object].held; }
   [[nodiscard]] core::Side holder(std::size_t object) const { return objects_[object].side; }
   [[nodiscard]] bool placed(std::size_t object) const { return objects_[object].placed; }
@@ -118,7 +124,8 @@ class TaskMonitor {
 
   TaskMonitorConfig config_;
   std::vector<Tracked> objects_;
-  std::vector<int> particles_;  // body ids of the cloth particles
+  std::vector<int> particles_;            // body ids of the cloth particles
+  std::vector<Vec3> particle_positions_;  // theirs at the last update, W
   // For each geom: the object it belongs to (-1: none) and the finger it is (-1: none;
   // 2 * side + finger).
   std::vector<std::int8_t> geom_object_;
