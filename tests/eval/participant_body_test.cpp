@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bodyfollow/core/channel_modes.hpp"
+#include "bodyfollow/core/controller.hpp"
 #include "bodyfollow/core/controller_config.hpp"
 #include "bodyfollow/core/safety_report.hpp"
 #include "bodyfollow/eval/participant_body.hpp"
@@ -419,6 +420,55 @@ TEST(ParticipantBody, AShortCoupledTorsoRaiseIsPushedUntilTheTorsoIsSeenToRise) 
   EXPECT_GE(long_raise.pushed_s, 2.5);
   EXPECT_LE(long_raise.pushed_s, 5.0);
   EXPECT_FALSE(long_raise.still_busy);
+}
+
+// A coupled raise of `raise` m on a robot that does what the project's controller asks: the
+// torso at the controller's target (rising at v_T while the hand's target is above the
+// region's top, eq. 6), the hand at its target. 30 s at 100 Hz; where the torso ends.
+double raise_with_the_controller(std::uint64_t seed, double raise) {
+  BodyRig r(seed);
+  const core::ChannelModes modes = core::all_channels(core::ChannelMode::coupled);
+  core::Controller controller{kController};
+  controller.set_modes(modes);
+  for (auto& arm : r.robot.arms) arm.X_B_EE = {{0.5, -0.2, 0.8}, {1.0, 0.0, 0.0, 0.0}};
+  core::SafetyReport safety;
+  r.body.begin_tick(0.0, r.robot, &safety, modes, r.hand);
+  r.body.raise_for(ParticipantBody::hand_high(r.robot.torso) + raise);
+  for (int k = 1; k < 3000; ++k) {
+    const double t = 0.01 * k;
+    core::OperatorInput input = r.write(t);
+    // The gaze raised 0.3 rad, inside both eq. 2 thresholds: only the hand moves the torso.
+    input.headset.R_O_H = {std::cos(0.15), 0.0, -std::sin(0.15), 0.0};
+    const core::StepResult step = controller.step(input, r.robot, core::Perception{}, t);
+    r.robot.torso = step.commands.torso.position;
+    for (const core::Side side : core::kSides) {
+      const core::ArmCommand& arm = step.commands.arms[core::index(side)];
+      if (arm.mode == core::ArmMode::active)
+        r.robot.arms[core::index(side)].X_B_EE = arm.X_B_EE_target;
+    }
+    r.body.begin_tick(t, r.robot, &safety, modes, r.hand);
+  }
+  return r.robot.torso;
+}
+
+// The hand is let go early, so that the torso, which rises until the hand is back below the
+// region's top, stops near its goal. That coast was taken as the reaction plus the whole
+// return of the hand (0.6 s); but from just above the top the hand is back below it early in
+// the return, and the torso stopped 2-4 cm short for most profiles (traced: seed 2,
+// participant 2, a bottle then carried at the height the short torso allowed met the high
+// table's edge: drop:bottle_3 during go_to_target). Fails with the old coast (profile 11:
+// 3.6 cm short of a 7 cm raise, profile 8 2.6 cm).
+TEST(ParticipantBody, ACoupledTorsoRaiseIsLetGoToStopNearItsGoal) {
+  for (const std::uint64_t seed : {2, 3, 5, 7, 8, 11}) {
+    for (const double raise : {0.07, 0.12}) {
+      const double goal = 0.15 + raise;
+      const double torso = raise_with_the_controller(seed, raise);
+      // Not short of the goal by more than 2 cm. Past it by up to 6 cm for a slow hand
+      // (profile 2: its return takes longer than 0.6 s), a torso higher than needed.
+      EXPECT_GE(torso, goal - 0.02) << "profile " << seed << ", raise " << raise;
+      EXPECT_LE(torso, goal + 0.07) << "profile " << seed << ", raise " << raise;
+    }
+  }
 }
 
 // A participant (profile `seed`, every channel in `mode`) asked to lower the torso by 0.10 m

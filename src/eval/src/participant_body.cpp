@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "bodyfollow/core/eigen_conversions.hpp"
+#include "bodyfollow/eval/human_min_jerk.hpp"
 #include "bodyfollow/eval/human_reaction.hpp"
 
 namespace bodyfollow::eval {
@@ -53,7 +54,7 @@ constexpr double kRoomierBy = 0.1;
 // (organizing's lower board) to 0.90 m (above it the arm nears its limits at 0.45 m ahead).
 constexpr double kTorsoReference = 0.15;
 constexpr double kHandLow = 0.55, kHandHigh = 0.90;
-constexpr double kReturnTime = 0.6;  // s: the hand comes back below the region's top
+constexpr double kReturnTime = 0.6;  // s: the hand's return from a lift push to its rest
 // m: the torso is seen to rise (a lift push is let go early only once it has), and s after
 // which a push under which it has not risen that much is let go anyway (the torso at a limit
 // or held).
@@ -257,6 +258,21 @@ double ParticipantBody::hand_high(double torso) {
   return kHandHigh + (torso - kTorsoReference);
 }
 
+double ParticipantBody::lift_coast_s(const core::RobotState& robot,
+                                     const ParticipantHand& hand) const {
+  // The hand comes back (min-jerk over kReturnTime) after the reaction; the torso stops once
+  // the hand is back below the region's top, which is early in the return when the hand is
+  // just above it. (Taking the whole return, the torso stopped 2-4 cm short for most
+  // profiles: traced, a bottle then carried low met the high table's edge.)
+  const double z = robot.arms[core::index(hand.side())].X_B_EE.p.z;
+  const double above = z - controller_.manipulation_coupling.z_max;
+  const double back = z - rest_B_.p.z;
+  const double share = back > 1e-3 ? std::clamp(above / back, 0.0, 1.0) : 0.0;
+  double lo = 0.0, hi = 1.0;  // min_jerk_s rises from 0 to 1: the share's time by bisection
+  for (int k = 0; k < 30; ++k) (min_jerk_s(0.5 * (lo + hi)) < share ? lo : hi) = 0.5 * (lo + hi);
+  return profile_.simple_reaction_s + kReturnTime * hi;
+}
+
 void ParticipantBody::raise_for(double z_B) {
   if (z_B > hand_high(robot_.torso)) set_torso_goal(robot_.torso + (z_B - hand_high(robot_.torso)));
   if (z_B < hand_low(robot_.torso)) set_torso_goal(robot_.torso - (hand_low(robot_.torso) - z_B));
@@ -361,14 +377,14 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
     case Motion::lift_push: {
       const double d = torso_goal_ - robot.torso;
       // Let go early enough that the torso stops near its goal: it keeps rising until the
-      // hand is back below the region's top (about the reaction and the return movement).
+      // hand is back below the region's top (lift_coast_s).
       // But only once it is seen to rise: for a raise shorter than that coast the person
       // still pushes, briefly (before, raises of 3-7 cm were let go before the hand had
       // left the region, and the torso never moved).
       lift_progress_.observe(robot.torso, t, kSeenToRise);
       const bool risen = lift_progress_.moved();
       const bool stuck = lift_progress_.still_for(t) > kLiftPatience;
-      if ((risen && d < 0.01 + controller_.torso.speed * (reaction + kReturnTime)) || stuck) {
+      if ((risen && d < 0.01 + controller_.torso.speed * lift_coast_s(robot, hand)) || stuck) {
         hand.reach(rest_B_, t + sample_simple_reaction_s(profile_, rng_), robot);
         end_torso_motion(t);
       }

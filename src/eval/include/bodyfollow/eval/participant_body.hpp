@@ -87,6 +87,9 @@ class ParticipantBody {
   enum class Motion { none, pad_turn, pad_drive, pad_torso, gaze_turn, gaze_tilt, lift_push, push };
   void set_torso_goal(double torso);
   void end_torso_motion(double t);
+  // s the torso keeps rising after a lift push is let go: until the hand is back inside.
+  [[nodiscard]] double lift_coast_s(const core::RobotState& robot,
+                                    const ParticipantHand& hand) const;
   // What the display shows this tick: the base's speed mode, the operating arm's alerts, and
   // whether the drive or turn in progress is refused (since when).
   void see_safety(double t, const core::SafetyReport& safety, const ParticipantHand& hand);
