@@ -317,10 +317,10 @@ const ParticipantAction& SimulatedParticipant::act(const ParticipantView& view) 
   // safety.end_effectors.touch_clearance above it, where the pads cover the particle).
   const auto grasp_point = [&](const core::Vec3& a) {
     if (pinch) {
-      // The edge's particle where the near edge's middle would be on a flat cloth square to
-      // the approach. The person sees the cloth, so the pads go over the particle as it lies:
-      // turned 20 degrees, the middle one lay 4 cm off that point along the closing and the
-      // pinch closed beside it three times (traced: seed 1, participant 1).
+      // Over the particle nearest to where the near edge's middle would be on a flat cloth
+      // square to the approach: the person sees the cloth and pinches the particle as it lies.
+      // (Aimed at that point itself, a cloth turned by 20 degrees had its particle 4 cm off
+      // along the closing fingers, and three pinches closed beside it: seed 1, participant 1.)
       core::Vec3 p{object.x - kClothEdge * a.x, object.y - kClothEdge * a.y,
                    object.z + kPinchPadReach};
       if (task.index < view.object_points.size()) {
