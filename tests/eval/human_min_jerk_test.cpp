@@ -21,6 +21,18 @@ TEST(HumanMinJerk, TimeLawHasRestAtBothEnds) {
   EXPECT_DOUBLE_EQ(min_jerk_s(2.0), 1.0);
 }
 
+TEST(HumanMinJerk, TimeOfAShareInvertsTheTimeLaw) {
+  // Inside, the time itself comes back; at the ends the law is flat, so only the share does.
+  for (const double tau : {0.05, 0.2, 0.5, 0.77, 0.95}) {
+    EXPECT_NEAR(min_jerk_tau(min_jerk_s(tau)), tau, 1e-8) << tau;
+  }
+  for (const double s : {0.0, 1e-6, 0.3, 0.999999, 1.0}) {
+    EXPECT_NEAR(min_jerk_s(min_jerk_tau(s)), s, 1e-8) << s;
+  }
+  EXPECT_DOUBLE_EQ(min_jerk_tau(-0.5), min_jerk_tau(0.0));
+  EXPECT_DOUBLE_EQ(min_jerk_tau(2.0), min_jerk_tau(1.0));
+}
+
 TEST(HumanMinJerk, DerivativesMatchFiniteDifferences) {
   const double h = 1e-6;
   for (double tau = 0.05; tau < 1.0; tau += 0.1) {

@@ -17,6 +17,7 @@
 #include "bodyfollow/eval/participant_body.hpp"
 #include "bodyfollow/eval/participant_hand.hpp"
 #include "bodyfollow/eval/participant_profile.hpp"
+#include "ideal_robot.hpp"
 
 namespace bodyfollow::eval {
 namespace {
@@ -440,12 +441,7 @@ double raise_with_the_controller(std::uint64_t seed, double raise) {
     // The gaze raised 0.3 rad, inside both eq. 2 thresholds: only the hand moves the torso.
     input.headset.R_O_H = {std::cos(0.15), 0.0, -std::sin(0.15), 0.0};
     const core::StepResult step = controller.step(input, r.robot, core::Perception{}, t);
-    r.robot.torso = step.commands.torso.position;
-    for (const core::Side side : core::kSides) {
-      const core::ArmCommand& arm = step.commands.arms[core::index(side)];
-      if (arm.mode == core::ArmMode::active)
-        r.robot.arms[core::index(side)].X_B_EE = arm.X_B_EE_target;
-    }
+    follow_commands(step, r.robot);
     r.body.begin_tick(t, r.robot, &safety, modes, r.hand);
   }
   return r.robot.torso;

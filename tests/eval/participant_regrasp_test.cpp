@@ -18,6 +18,7 @@
 #include "bodyfollow/core/controller.hpp"
 #include "bodyfollow/eval/participant.hpp"
 #include "bodyfollow/eval/participant_body.hpp"
+#include "ideal_robot.hpp"
 
 namespace bodyfollow::eval {
 namespace {
@@ -39,8 +40,7 @@ ObjectTask bottle_on_a_table() {
   return task;
 }
 
-// A cloth (3x3 particles 0.115 m apart) lying flat on a 0.75 m table ahead of the robot,
-// turned by `yaw` about its centre.
+// A cloth lying flat on a 0.75 m table ahead of the robot.
 ObjectTask cloth_on_a_table() {
   ObjectTask task = bottle_on_a_table();
   task.object = "cloth";
@@ -50,6 +50,7 @@ ObjectTask cloth_on_a_table() {
   return task;
 }
 
+// Its 3x3 particles, 0.115 m apart, the cloth turned by `yaw` about its centre.
 std::vector<sim::Vec3> cloth_particles(const sim::Vec3& centre, double yaw) {
   std::vector<sim::Vec3> points;
   for (int i = -1; i <= 1; ++i) {
@@ -107,12 +108,7 @@ GraspOutcome grasp(const ObjectTask& task, sim::Vec3 centre_W, std::span<const s
     }
     controller.set_modes(action.modes);
     const core::StepResult step = controller.step(action.input, robot, core::Perception{}, view.t);
-    robot.torso = std::clamp(step.commands.torso.position, 0.0, 0.35);
-    for (const core::Side side : core::kSides) {
-      const core::ArmCommand& arm = step.commands.arms[core::index(side)];
-      if (arm.mode == core::ArmMode::active)
-        robot.arms[core::index(side)].X_B_EE = arm.X_B_EE_target;
-    }
+    follow_commands(step, robot);
     const std::size_t hand = core::index(participant.hand());
     const double hand_z = robot.arms[hand].X_B_EE.p.z;
     const bool closed = step.commands.arms[hand].gripper == core::GripperCommand::closed;

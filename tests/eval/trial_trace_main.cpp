@@ -9,7 +9,7 @@
 // during that step of the participant's plan; BODYFOLLOW_TRACE_OBJECT=<name> those of another
 // object instead (bottle_2 while the arm goes home from the cloth); BODYFOLLOW_TRACE_STAND=1
 // where the body is driving (its stand, detour and heading); BODYFOLLOW_TRACE_PARTICLES=<step>
-// the object's bodies (a cloth's particles) and the grasp frame as that step begins.
+// the cloth's particles and the grasp frame as that step begins.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -94,25 +94,20 @@ void print_contacts(bodyfollow::eval::TrialLoop& loop, double t) {
   }
 }
 
-// The object's bodies (a cloth's particles) in W and the grasp frame, when a step begins:
-// where a pinch closes against where the particles lie.
+// A cloth's particles in W (as the task monitor sees them) and the grasp frame, when a step
+// begins: where a pinch closes against where the particles lie.
 void print_particles(bodyfollow::eval::TrialLoop& loop, double t) {
   using namespace bodyfollow;
-  const mjModel& m = loop.robot().model();
-  const mjData& d = loop.robot().data();
   const auto& plan = loop.participant().plan();
-  const std::string& object = plan[std::min(loop.participant().current(), plan.size() - 1)].object;
+  const std::size_t object = plan[std::min(loop.participant().current(), plan.size() - 1)].index;
   const core::Side side = loop.participant().hand();
   const core::Pose& ee = loop.last_tick().robot.arms[core::index(side)].X_B_EE;
   const core::BaseOdometry& o = loop.last_tick().robot.odometry;
   const double c = std::cos(o.yaw), s = std::sin(o.yaw);
   std::printf("  particles %6.2f grasp frame W %.3f %.3f %.3f:", t, o.x + c * ee.p.x - s * ee.p.y,
               o.y + s * ee.p.x + c * ee.p.y, ee.p.z);
-  for (int b = 0; b < m.nbody; ++b) {
-    const char* n = mj_id2name(&m, mjOBJ_BODY, b);
-    if (n == nullptr || std::string_view(n).substr(0, object.size()) != object) continue;
-    std::printf(" %s(%.3f %.3f %.3f)", n + object.size(), d.xpos[3 * b], d.xpos[3 * b + 1],
-                d.xpos[3 * b + 2]);
+  for (const sim::Vec3& p : loop.monitor().object_points(object)) {
+    std::printf(" (%.3f %.3f %.3f)", p[0], p[1], p[2]);
   }
   std::printf("\n");
 }

@@ -28,6 +28,16 @@ double min_jerk_s(double tau) {
   const double u = clamp01(tau);
   return u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
 }
+double min_jerk_tau(double s) {
+  // min_jerk_s rises monotonically from 0 to 1: bisection, 30 halvings.
+  const double share = clamp01(s);
+  double lo = 0.0, hi = 1.0;
+  for (int k = 0; k < 30; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (min_jerk_s(mid) < share ? lo : hi) = mid;
+  }
+  return hi;
+}
 double min_jerk_ds(double tau) {
   const double u = clamp01(tau);
   return 30.0 * u * u * (1.0 - u) * (1.0 - u);

@@ -268,9 +268,7 @@ double ParticipantBody::lift_coast_s(const core::RobotState& robot,
   const double above = z - controller_.manipulation_coupling.z_max;
   const double back = z - rest_B_.p.z;
   const double share = back > 1e-3 ? std::clamp(above / back, 0.0, 1.0) : 0.0;
-  double lo = 0.0, hi = 1.0;  // min_jerk_s rises from 0 to 1: the share's time by bisection
-  for (int k = 0; k < 30; ++k) (min_jerk_s(0.5 * (lo + hi)) < share ? lo : hi) = 0.5 * (lo + hi);
-  return profile_.simple_reaction_s + kReturnTime * hi;
+  return profile_.simple_reaction_s + kReturnTime * min_jerk_tau(share);
 }
 
 void ParticipantBody::raise_for(double z_B) {

@@ -94,8 +94,9 @@ Vec3 TaskMonitor::centre(const Tracked& o, const mjData& data) const {
     for (std::size_t k = 0; k < 3; ++k) c[k] = p[k] + R[3 * k + 2] * o.half_height;
     return c;
   }
+  // A cloth: the mean of its particles, as update() has just copied them.
   for (std::size_t n = 0; n < o.particle_count; ++n) {
-    const mjtNum* p = data.xpos + 3 * particles_[o.first_particle + n];
+    const Vec3& p = particle_positions_[o.first_particle + n];
     for (std::size_t k = 0; k < 3; ++k) c[k] += p[k];
   }
   for (double& v : c) v /= static_cast<double>(o.particle_count);

@@ -12,6 +12,10 @@ namespace bodyfollow::eval {
 [[nodiscard]] double min_jerk_s(double tau);
 [[nodiscard]] double min_jerk_ds(double tau);
 [[nodiscard]] double min_jerk_dds(double tau);
+// The inverse of min_jerk_s: the normalised time at which a share s of the way is covered
+// (s clamped to [0, 1]); to about 1e-9 in time inside, in share near the ends, where the law
+// is flat.
+[[nodiscard]] double min_jerk_tau(double s);
 
 // A straight-line min-jerk movement of a point, from start (at start_time) to end (at
 // start_time + duration); before it the point is at start, after it at end.
