@@ -394,6 +394,9 @@ struct LiftOutcome {
 LiftOutcome lift_against_a_still_robot(double raise) {
   BodyRig r(11);
   const core::ChannelModes modes = core::all_channels(core::ChannelMode::coupled);
+  // The hand at a carrying height, 0.23 m below the push (the patience runs once the hand is
+  // up there, so from a hand on the floor the push would last as long as that reach too).
+  for (auto& arm : r.robot.arms) arm.X_B_EE = {{0.5, -0.2, 0.8}, {1.0, 0.0, 0.0, 0.0}};
   core::SafetyReport safety;
   r.body.begin_tick(0.0, r.robot, &safety, modes, r.hand);
   r.body.raise_for(ParticipantBody::hand_high(r.robot.torso) + raise);
@@ -425,25 +428,38 @@ TEST(ParticipantBody, AShortCoupledTorsoRaiseIsPushedUntilTheTorsoIsSeenToRise) 
 
 // A coupled raise of `raise` m on a robot that does what the project's controller asks: the
 // torso at the controller's target (rising at v_T while the hand's target is above the
-// region's top, eq. 6), the hand at its target. 30 s at 100 Hz; where the torso ends.
-double raise_with_the_controller(std::uint64_t seed, double raise) {
+// region's top, eq. 6), the hand at its target, both starting where given. With `pulled_in`,
+// the person first grips and pulls the hand in by that much (their own hand is then away
+// from where it rests). 36 s at 100 Hz; where the torso ends.
+double raise_with_the_controller(std::uint64_t seed, double raise, double torso = 0.15,
+                                 double hand_z = 0.8, double pulled_in = 0.0) {
   BodyRig r(seed);
+  r.robot.torso = torso;
   const core::ChannelModes modes = core::all_channels(core::ChannelMode::coupled);
   core::Controller controller{kController};
   controller.set_modes(modes);
-  for (auto& arm : r.robot.arms) arm.X_B_EE = {{0.5, -0.2, 0.8}, {1.0, 0.0, 0.0, 0.0}};
+  for (auto& arm : r.robot.arms) arm.X_B_EE = {{0.5, -0.2, hand_z}, {1.0, 0.0, 0.0, 0.0}};
   core::SafetyReport safety;
-  r.body.begin_tick(0.0, r.robot, &safety, modes, r.hand);
-  r.body.raise_for(ParticipantBody::hand_high(r.robot.torso) + raise);
-  for (int k = 1; k < 3000; ++k) {
-    const double t = 0.01 * k;
+  const auto tick = [&](double t) {
     core::OperatorInput input = r.write(t);
     // The gaze raised 0.3 rad, inside both eq. 2 thresholds: only the hand moves the torso.
     input.headset.R_O_H = {std::cos(0.15), 0.0, -std::sin(0.15), 0.0};
     const core::StepResult step = controller.step(input, r.robot, core::Perception{}, t);
     follow_commands(step, r.robot);
     r.body.begin_tick(t, r.robot, &safety, modes, r.hand);
+  };
+  r.body.begin_tick(0.0, r.robot, &safety, modes, r.hand);
+  int k = 1;
+  if (pulled_in > 0.0) {
+    r.hand.press_grip(0.5);  // after the controller's first tick, which sees no edge
+    for (; k < 150; ++k) tick(0.01 * k);
+    core::Pose in = r.robot.arms[core::index(core::Side::right)].X_B_EE;
+    in.p.x -= pulled_in;
+    r.hand.reach(in, 0.01 * k, r.robot);
+    for (; k < 600; ++k) tick(0.01 * k);
   }
+  r.body.raise_for(ParticipantBody::hand_high(r.robot.torso) + raise);
+  for (const int end = k + 3000; k < end; ++k) tick(0.01 * k);
   return r.robot.torso;
 }
 
@@ -464,6 +480,22 @@ TEST(ParticipantBody, ACoupledTorsoRaiseIsLetGoToStopNearItsGoal) {
       EXPECT_GE(torso, goal - 0.02) << "profile " << seed << ", raise " << raise;
       EXPECT_LE(torso, goal + 0.07) << "profile " << seed << ", raise " << raise;
     }
+  }
+}
+
+// From a hand low down (a bottle just pulled out from the shelf's lower board, torso at its
+// bottom) the push to the region's top is longer than anyone's comfortable travel: the person
+// re-clutches on the way, and the primary sub-movement of the reach falls short of its end.
+// Before, the 3 s patience ran from the push's start and ended it before the hand was above
+// the top: the torso never rose (traced: seed 1, participant 7, bottle_3 then carried low met
+// the high table's edge). The patience now runs once the hand is where the person sent it.
+// Fails without that (profile 8 keeps the torso at 0.07 m; the others get over the top just
+// in time here, on a robot that follows at once).
+TEST(ParticipantBody, ACoupledTorsoRaiseFromAHandLowDownStillRaisesTheTorso) {
+  // The last profile is the traced participant's.
+  for (const std::uint64_t seed : {2ULL, 3ULL, 5ULL, 7ULL, 8ULL, 11ULL, 8581286081765471666ULL}) {
+    const double torso = raise_with_the_controller(seed, 0.07, 0.07, 0.54, 0.2);
+    EXPECT_GE(torso, 0.07 + 0.07 - 0.02) << "profile " << seed;
   }
 }
 

@@ -380,6 +380,12 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
       // still pushes, briefly (before, raises of 3-7 cm were let go before the hand had
       // left the region, and the torso never moved).
       lift_progress_.observe(robot.torso, t, kSeenToRise);
+      // The person judges the torso once their own hand is up there. Traced: seed 1,
+      // participant 7 pushed from 0.54 m, re-clutched on the way (the push is longer than
+      // their comfortable travel), and their hand's primary sub-movement stopped 7 cm short
+      // of the region's top when the 3 s were over: the torso never rose, and bottle_3, carried
+      // with the torso at its lowest, met the high table's edge.
+      if (!hand.settled(t)) lift_progress_.not_judged_before(t);
       const bool risen = lift_progress_.moved();
       const bool stuck = lift_progress_.still_for(t) > kLiftPatience;
       if ((risen && d < 0.01 + controller_.torso.speed * lift_coast_s(robot, hand)) || stuck) {

@@ -1,4 +1,6 @@
 #pragma once
+
+#include <algorithm>
 // Whether a person sees the torso move the way they are moving it. They judge by the display,
 // in steps of `seen` (smaller changes go unnoticed), and a push or a gaze tilt under which the
 // torso has not been seen to move for a while is given up or changed. One tracker serves the
@@ -24,6 +26,9 @@ class TorsoProgress {
   }
   // Whether it has been seen to move at all since the motion began.
   [[nodiscard]] bool moved() const { return rising_ ? farthest_ > from_ : farthest_ < from_; }
+  // The person is not judging yet (their own hand is still on its way): the time the torso has
+  // been still counts from t.
+  void not_judged_before(double t) { moved_at_ = std::max(moved_at_, t); }
   // s since it was last seen to move (or since the motion began).
   [[nodiscard]] double still_for(double t) const { return t - moved_at_; }
 
