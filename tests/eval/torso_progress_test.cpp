@@ -44,5 +44,19 @@ TEST(TorsoProgress, BeginningAgainForgetsTheLastMotion) {
   EXPECT_DOUBLE_EQ(p.still_for(6.0), 1.0);
 }
 
+TEST(TorsoProgress, NotJudgingYetRestartsTheStillClockButKeepsWhatWasSeen) {
+  TorsoProgress p;
+  p.begin(0.10, 0.0, +1.0);
+  p.not_judged_before(2.0);  // the person's hand is still on its way until 2 s
+  EXPECT_DOUBLE_EQ(p.still_for(3.0), 1.0);
+  p.observe(0.12, 3.0, kSeen);
+  ASSERT_TRUE(p.moved());
+  p.not_judged_before(2.5);  // an earlier time moves nothing back
+  EXPECT_DOUBLE_EQ(p.still_for(4.0), 1.0);
+  p.not_judged_before(3.5);
+  EXPECT_TRUE(p.moved());  // the rise seen is not forgotten
+  EXPECT_DOUBLE_EQ(p.still_for(4.0), 0.5);
+}
+
 }  // namespace
 }  // namespace bodyfollow::eval

@@ -1,11 +1,10 @@
 #pragma once
-
-#include <algorithm>
 // Whether a person sees the torso move the way they are moving it. They judge by the display,
 // in steps of `seen` (smaller changes go unnoticed), and a push or a gaze tilt under which the
 // torso has not been seen to move for a while is given up or changed. One tracker serves the
 // coupled raise (a hand held above the region's top, eq. 4) and the coupled lowering (a gaze
 // below the eq. 2 threshold).
+#include <algorithm>
 
 namespace bodyfollow::eval {
 
