@@ -12,6 +12,7 @@ bodyfollow_module(sim
     src/mujoco_errors.cpp
     src/mujoco_model.cpp
     src/mujoco_robot.cpp
+    src/pinch_noslip.cpp
     src/png_writer.cpp
     src/realtime_pacer.cpp
     src/robot_mjcf.cpp

@@ -4,6 +4,7 @@ bodyfollow_test(sim_tests
     contact_prefilter_test.cpp
     mujoco_errors_test.cpp
     mujoco_robot_test.cpp
+    pinch_noslip_test.cpp
     robot_mjcf_test.cpp
     scene_test.cpp
     task_monitor_test.cpp

@@ -38,6 +38,7 @@ MujocoRobot::MujocoRobot(ModelPtr model, const SimConfig& config)
       pair_table_(*model_),
       config_(config),
       rng_(config.seed),
+      pinch_noslip_(*model_, config.pinch_noslip_iterations),
       lasers_(make_lasers(*model_, config.lasers)) {
   install_contact_prefilter();
   // Reads BODYFOLLOW_LIBC_SORT here rather than inside the first step, and, by referring to
@@ -173,6 +174,7 @@ void MujocoRobot::step_once() {
     model_->actuator_forcerange[2 * joint.actuator + 1] = max_force_[i];
   }
   mj_step(model_.get(), data_.get());
+  pinch_noslip_.update(*model_, *data_);
 }
 
 void MujocoRobot::advance(double dt) {

@@ -27,7 +27,8 @@ std::string vec(std::initializer_list<double> v) {
 const char* kCollision = " contype=\"3\" conaffinity=\"3\"";
 const char* kSupportFriction = " friction=\"1.2 0.01 0.0002\" condim=\"3\"";
 // Cloth particles touch everything but each other (the composite's tendons keep them apart),
-// which keeps the cloth cheap: contype 4 matches no conaffinity, conaffinity 3 matches all.
+// which keeps the cloth cheap (kClothParticleContype).
+static_assert(kClothParticleContype == 4);
 const char* kClothCollision = " contype=\"4\" conaffinity=\"3\"";
 // Stiffer contacts for the cloth particles than MuJoCo's default (time constant 0.02 s,
 // solimp 0.9 0.95): a contact's stiffness scales with the effective mass, and a 5.6 g

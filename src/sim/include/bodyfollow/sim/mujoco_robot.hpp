@@ -19,6 +19,7 @@
 #include "bodyfollow/sim/base_laser.hpp"
 #include "bodyfollow/sim/contact_prefilter.hpp"
 #include "bodyfollow/sim/mujoco_model.hpp"
+#include "bodyfollow/sim/pinch_noslip.hpp"
 #include "bodyfollow/sim/sim_config.hpp"
 
 namespace bodyfollow::sim {
@@ -71,6 +72,7 @@ class MujocoRobot final : public core::RobotPort {
   ContactPairTable pair_table_;  // of model_, published around the steps (contact_prefilter.hpp)
   SimConfig config_;
   std::mt19937_64 rng_;
+  PinchNoslip pinch_noslip_;
 
   struct ServoJoint {
     int qpos = -1;

@@ -8,6 +8,11 @@
 
 namespace bodyfollow::sim {
 
+// The contype of a cloth particle, and of nothing else: the particles touch everything but
+// each other (contype 4 matches no conaffinity, conaffinity 3 matches all), and the simulator
+// finds them by it (pinch_noslip.hpp).
+inline constexpr int kClothParticleContype = 4;
+
 [[nodiscard]] std::string generate_scene_mjcf(const SceneDescription& scene);
 
 }  // namespace bodyfollow::sim

@@ -62,6 +62,9 @@ struct SimConfig {
                                         -1.5708, 1.3898, 0.0, -1.1,  1.4679, 2.714, 1.7095,
                                         -1.5708, 1.3898, 0.0, 0.044, 0.044,  0.044, 0.044};
   std::array<double, 3> initial_base{0.0, 0.0, 0.0};  // x m, y m, yaw rad in odom
+  // MuJoCo no-slip iterations on the steps where a gripper pinches a cloth particle (both
+  // fingers touching it; pinch_noslip.hpp); 0: never.
+  int pinch_noslip_iterations = 4;
 
   template <class V>
   void describe(V& v) {
@@ -74,6 +77,8 @@ struct SimConfig {
               "Start joint positions in RobotPort order (PAL home pose).");
     v.numbers("initial_base", initial_base, "m, m, rad", -100.0, 100.0,
               "Start pose of base_footprint in odom: x, y, yaw.");
+    v.integer("pinch_noslip_iterations", pinch_noslip_iterations, 0, 100,
+              "MuJoCo no-slip iterations while a gripper pinches a cloth particle (0: off).");
   }
 };
 
