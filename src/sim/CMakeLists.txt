@@ -8,6 +8,7 @@ bodyfollow_module(sim
     src/coherent_sort.cpp
     src/contact_prefilter.cpp
     src/gl_context.cpp
+    src/gripper_fingers.cpp
     src/head_camera.cpp
     src/mujoco_errors.cpp
     src/mujoco_model.cpp

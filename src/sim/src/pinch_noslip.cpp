@@ -1,28 +1,15 @@
 #include "bodyfollow/sim/pinch_noslip.hpp"
 
 #include <algorithm>
-#include <array>
-#include <string_view>
+#include <cstdint>
 
+#include "bodyfollow/sim/gripper_fingers.hpp"
 #include "bodyfollow/sim/scene_mjcf.hpp"
 
 namespace bodyfollow::sim {
 namespace {
 
-// One bit per finger link; the two of a gripper are adjacent bits.
-constexpr std::array<std::string_view, 4> kFingerLinks = {
-    "gripper_left_left_finger_link", "gripper_left_right_finger_link",
-    "gripper_right_left_finger_link", "gripper_right_right_finger_link"};
-
-unsigned char finger_bit(const char* body_name) {
-  if (body_name == nullptr) return 0;
-  for (std::size_t i = 0; i < kFingerLinks.size(); ++i) {
-    if (kFingerLinks[i] == body_name) return static_cast<unsigned char>(1U << i);
-  }
-  return 0;
-}
-
-// Both fingers of one gripper.
+// Both fingers of one gripper (finger indices 2 * side + finger, gripper_fingers.hpp).
 bool pinched(unsigned char fingers) {
   return (fingers & 0x3U) == 0x3U || (fingers & 0xcU) == 0xcU;
 }
@@ -34,10 +21,11 @@ PinchNoslip::PinchNoslip(const mjModel& m, int iterations)
       particle_(static_cast<std::size_t>(m.ngeom), -1),
       model_iterations_(m.opt.noslip_iterations),
       iterations_(std::max(m.opt.noslip_iterations, iterations)) {
+  const std::vector<std::int8_t> finger = finger_of_geoms(m, "PinchNoslip");
   int particles = 0;
   for (int g = 0; g < m.ngeom; ++g) {
     const auto i = static_cast<std::size_t>(g);
-    finger_[i] = finger_bit(mj_id2name(&m, mjOBJ_BODY, m.geom_bodyid[g]));
+    if (finger[i] >= 0) finger_[i] = static_cast<unsigned char>(1U << finger[i]);
     if (m.geom_contype[g] == kClothParticleContype) particle_[i] = particles++;
   }
   touched_by_.assign(static_cast<std::size_t>(particles), 0);

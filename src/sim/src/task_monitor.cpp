@@ -5,13 +5,10 @@
 #include <string>
 #include <string_view>
 
+#include "bodyfollow/sim/gripper_fingers.hpp"
+
 namespace bodyfollow::sim {
 namespace {
-
-// Finger bodies, in the order of the finger index 2 * side + finger.
-constexpr std::array<const char*, 4> kFingerBodies{
-    "gripper_left_left_finger_link", "gripper_left_right_finger_link",
-    "gripper_right_left_finger_link", "gripper_right_right_finger_link"};
 
 int body_id(const mjModel& m, const std::string& name, const std::string& what) {
   const int id = mj_name2id(&m, mjOBJ_BODY, name.c_str());
@@ -26,7 +23,7 @@ TaskMonitor::TaskMonitor(const mjModel& model, const SceneDescription& scene,
                          const TaskMonitorConfig& config)
     : config_(config),
       geom_object_(static_cast<std::size_t>(model.ngeom), -1),
-      geom_finger_(static_cast<std::size_t>(model.ngeom), -1) {
+      geom_finger_(finger_of_geoms(model, "TaskMonitor")) {
   if (scene.objects.size() > kMaxObjects) {
     throw std::invalid_argument("TaskMonitor: scene '" + scene.name + "' has " +
                                 std::to_string(scene.objects.size()) + " objects, at most " +
@@ -73,13 +70,6 @@ TaskMonitor::TaskMonitor(const mjModel& model, const SceneDescription& scene,
     objects_.push_back(o);
   }
   particle_positions_.resize(particles_.size());
-  for (std::size_t f = 0; f < kFingerBodies.size(); ++f) {
-    const int b = body_id(model, kFingerBodies[f], "gripper finger");
-    for (int g = 0; g < model.ngeom; ++g) {
-      if (model.geom_bodyid[g] == b)
-        geom_finger_[static_cast<std::size_t>(g)] = static_cast<std::int8_t>(f);
-    }
-  }
   for (int g = 0; g < model.ngeom; ++g) {
     geom_object_[static_cast<std::size_t>(g)] =
         static_cast<std::int8_t>(body_object[static_cast<std::size_t>(model.geom_bodyid[g])]);
