@@ -9,7 +9,8 @@
 namespace bodyfollow::sim {
 namespace {
 
-// Both fingers of one gripper (finger indices 2 * side + finger, gripper_fingers.hpp).
+// Both fingers of one gripper: bit f for finger index f = 2 * side + finger
+// (gripper_fingers.hpp).
 bool pinched(unsigned char fingers) {
   return (fingers & 0x3U) == 0x3U || (fingers & 0xcU) == 0xcU;
 }
@@ -17,16 +18,14 @@ bool pinched(unsigned char fingers) {
 }  // namespace
 
 PinchNoslip::PinchNoslip(const mjModel& m, int iterations)
-    : finger_(static_cast<std::size_t>(m.ngeom), 0),
+    : finger_(finger_of_geoms(m, "PinchNoslip")),
       particle_(static_cast<std::size_t>(m.ngeom), -1),
       model_iterations_(m.opt.noslip_iterations),
       iterations_(std::max(m.opt.noslip_iterations, iterations)) {
-  const std::vector<std::int8_t> finger = finger_of_geoms(m, "PinchNoslip");
   int particles = 0;
   for (int g = 0; g < m.ngeom; ++g) {
-    const auto i = static_cast<std::size_t>(g);
-    if (finger[i] >= 0) finger_[i] = static_cast<unsigned char>(1U << finger[i]);
-    if (m.geom_contype[g] == kClothParticleContype) particle_[i] = particles++;
+    if (m.geom_contype[g] == kClothParticleContype)
+      particle_[static_cast<std::size_t>(g)] = particles++;
   }
   touched_by_.assign(static_cast<std::size_t>(particles), 0);
 }
@@ -38,10 +37,10 @@ void PinchNoslip::update(mjModel& m, const mjData& d) {
     for (int c = 0; c < d.ncon && !active_; ++c) {
       auto a = static_cast<std::size_t>(d.contact[c].geom1);
       auto b = static_cast<std::size_t>(d.contact[c].geom2);
-      if (finger_[a] != 0) std::swap(a, b);  // a: the particle, b: the finger, if any
-      if (particle_[a] < 0 || finger_[b] == 0) continue;
+      if (finger_[a] >= 0) std::swap(a, b);  // a: the particle, b: the finger, if any
+      if (particle_[a] < 0 || finger_[b] < 0) continue;
       unsigned char& fingers = touched_by_[static_cast<std::size_t>(particle_[a])];
-      fingers = static_cast<unsigned char>(fingers | finger_[b]);
+      fingers = static_cast<unsigned char>(fingers | (1U << finger_[b]));
       active_ = pinched(fingers);
     }
   }

@@ -12,6 +12,7 @@
 // finger: a pad landing on the cloth as the pinch goes down must let the particle slide away
 // beneath it, as it does without the solver (switched on by any touch, 4 of 48 study trials
 // ended `gave_up:cloth grasp`). Nothing else in the scene changes.
+#include <cstdint>
 #include <vector>
 
 #include <mujoco/mujoco.h>
@@ -33,7 +34,7 @@ class PinchNoslip {
   [[nodiscard]] bool active() const { return active_; }
 
  private:
-  std::vector<unsigned char> finger_;      // per geom: its finger's bit, 0 if not a finger
+  std::vector<std::int8_t> finger_;        // per geom: its finger's index, -1 if none
   std::vector<int> particle_;              // per geom: its particle's index, -1 if none
   std::vector<unsigned char> touched_by_;  // per particle: the fingers touching it
   int model_iterations_ = 0;               // the model's own noslip_iterations
