@@ -7,15 +7,6 @@
 #include "bodyfollow/sim/scene_mjcf.hpp"
 
 namespace bodyfollow::sim {
-namespace {
-
-// Both fingers of one gripper: bit f for finger index f = 2 * side + finger
-// (gripper_fingers.hpp).
-bool pinched(unsigned char fingers) {
-  return (fingers & 0x3U) == 0x3U || (fingers & 0xcU) == 0xcU;
-}
-
-}  // namespace
 
 PinchNoslip::PinchNoslip(const mjModel& m, int iterations)
     : finger_(finger_of_geoms(m, "PinchNoslip")),
@@ -40,8 +31,8 @@ void PinchNoslip::update(mjModel& m, const mjData& d) {
       if (finger_[a] >= 0) std::swap(a, b);  // a: the particle, b: the finger, if any
       if (particle_[a] < 0 || finger_[b] < 0) continue;
       unsigned char& fingers = touched_by_[static_cast<std::size_t>(particle_[a])];
-      fingers = static_cast<unsigned char>(fingers | (1U << finger_[b]));
-      active_ = pinched(fingers);
+      fingers = static_cast<unsigned char>(fingers | finger_bit(finger_[b]));
+      active_ = both_fingers(fingers, 0) || both_fingers(fingers, 1);
     }
   }
   m.opt.noslip_iterations = active_ ? iterations_ : model_iterations_;

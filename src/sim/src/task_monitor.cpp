@@ -102,7 +102,7 @@ void TaskMonitor::update(const mjData& data, double t) {
   const double dt = t - last_time_;
   last_time_ = t;
 
-  for (auto& touch : touching_) touch.fill(0);
+  touching_.fill(0);
   for (int c = 0; c < data.ncon; ++c) {
     const mjContact& contact = data.contact[c];
     const int g1 = contact.geom1, g2 = contact.geom2;
@@ -110,10 +110,12 @@ void TaskMonitor::update(const mjData& data, double t) {
     const int o2 = geom_object_[static_cast<std::size_t>(g2)];
     const int f1 = geom_finger_[static_cast<std::size_t>(g1)];
     const int f2 = geom_finger_[static_cast<std::size_t>(g2)];
-    if (o1 >= 0 && f2 >= 0)
-      touching_[static_cast<std::size_t>(o1)][static_cast<std::size_t>(f2)] = 1;
-    if (o2 >= 0 && f1 >= 0)
-      touching_[static_cast<std::size_t>(o2)][static_cast<std::size_t>(f1)] = 1;
+    const auto touch = [&](int object, int finger) {
+      std::uint8_t& fingers = touching_[static_cast<std::size_t>(object)];
+      fingers = static_cast<std::uint8_t>(fingers | finger_bit(finger));
+    };
+    if (o1 >= 0 && f2 >= 0) touch(o1, f2);
+    if (o2 >= 0 && f1 >= 0) touch(o2, f1);
   }
 
   for (std::size_t n = 0; n < particles_.size(); ++n) {
@@ -139,8 +141,7 @@ void TaskMonitor::update(const mjData& data, double t) {
       axes_[i] = {R[2], R[5], R[8]};
     }
     o.started = true;
-    const auto& touch = touching_[i];
-    const bool pinched[2] = {touch[0] != 0 && touch[1] != 0, touch[2] != 0 && touch[3] != 0};
+    const bool pinched[2] = {both_fingers(touching_[i], 0), both_fingers(touching_[i], 1)};
 
     if (o.held) {
       const bool still = pinched[core::index(o.side)];
@@ -177,7 +178,7 @@ void TaskMonitor::update(const mjData& data, double t) {
     const bool resting = !o.held && speed < config_.settle_speed;
     o.resting_for = resting ? o.resting_for + std::max(dt, 0.0) : 0.0;
     // Where it rests untouched is its support height (not while a gripper lifts it slowly).
-    const bool touched = touch[0] != 0 || touch[1] != 0 || touch[2] != 0 || touch[3] != 0;
+    const bool touched = touching_[i] != 0;
     if (resting && !touched && o.resting_for >= config_.settle_time) o.rest_z = c[2];
     if (o.placed && (o.held || !inside)) {
       o.placed = false;

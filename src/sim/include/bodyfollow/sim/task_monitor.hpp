@@ -132,7 +132,8 @@ class TaskMonitor {
   std::vector<std::int8_t> geom_finger_;
   std::array<Vec3, kMaxObjects> positions_{};
   std::array<Vec3, kMaxObjects> axes_{};
-  std::array<std::array<std::uint8_t, 4>, kMaxObjects> touching_{};
+  // Per object: the finger_bit of every finger touching it this tick.
+  std::array<std::uint8_t, kMaxObjects> touching_{};
   std::array<TaskEvent, 4 * kMaxObjects + 1> events_{};
   std::size_t event_count_ = 0;
   double last_time_ = 0.0;
