@@ -109,10 +109,16 @@ TEST(TaskMonitor, ABottleLyingOnItsSideIsKnockedOverOnce) {
   const auto lying = s.run(1.5);
   EXPECT_EQ(lying[static_cast<std::size_t>(TaskEventKind::knocked_over)], 1);
   EXPECT_TRUE(s.monitor.knocked_over(0));
-  // Stood up again: no longer knocked over.
+  // The low table is its target, but lying there it is not placed (its centre is inside).
+  EXPECT_EQ(lying[static_cast<std::size_t>(TaskEventKind::placed)], 0);
+  EXPECT_FALSE(s.monitor.placed(0));
+  EXPECT_FALSE(s.monitor.task_complete());
+  // Stood up again: no longer knocked over, and placed.
   put(s.robot, "bottle", {0.85, -0.45, 0.555});
-  s.run(0.5);
+  const auto upright = s.run(0.5);
   EXPECT_FALSE(s.monitor.knocked_over(0));
+  EXPECT_EQ(upright[static_cast<std::size_t>(TaskEventKind::placed)], 1);
+  EXPECT_TRUE(s.monitor.placed(0));
 }
 
 TEST(TaskMonitor, ABottleLyingInItsBinIsPlacedNotKnockedOver) {

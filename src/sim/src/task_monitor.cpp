@@ -180,9 +180,12 @@ void TaskMonitor::update(const mjData& data, double t) {
     // Where it rests untouched is its support height (not while a gripper lifts it slowly).
     const bool touched = touching_[i] != 0;
     if (resting && !touched && o.resting_for >= config_.settle_time) o.rest_z = c[2];
-    if (o.placed && (o.held || !inside)) {
+    // A bottle lying in a target that is not a container is not placed: it fell over there
+    // (the participant may still set it upright).
+    if (o.placed && (o.held || !inside || o.knocked_over)) {
       o.placed = false;
-    } else if (!o.placed && inside && resting && o.resting_for >= config_.settle_time) {
+    } else if (!o.placed && inside && !o.knocked_over && resting &&
+               o.resting_for >= config_.settle_time) {
       o.placed = true;
       emit(TaskEventKind::placed, index, o.side, t);
     }

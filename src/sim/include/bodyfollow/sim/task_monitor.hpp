@@ -6,7 +6,8 @@
 //  - released: a grasped object has not touched both fingers of its gripper for
 //              `release_time`;
 //  - placed:   an object no gripper holds has been resting (centre speed below
-//              `settle_speed` for `settle_time`) with its centre inside its target region;
+//              `settle_speed` for `settle_time`) with its centre inside its target region,
+//              and it has not fallen over (below);
 //  - knocked_over: a rigid object no gripper holds has its own axis tilted more than
 //              `knock_over_tilt` from vertical (emitted when that becomes true), outside
 //              the container it belongs in: it fell;
