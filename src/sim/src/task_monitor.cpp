@@ -103,6 +103,10 @@ void TaskMonitor::update(const mjData& data, double t) {
   last_time_ = t;
 
   touching_.fill(0);
+  const auto touch = [&](int object, int finger) {
+    std::uint8_t& fingers = touching_[static_cast<std::size_t>(object)];
+    fingers = static_cast<std::uint8_t>(fingers | finger_bit(finger));
+  };
   for (int c = 0; c < data.ncon; ++c) {
     const mjContact& contact = data.contact[c];
     const int g1 = contact.geom1, g2 = contact.geom2;
@@ -110,10 +114,6 @@ void TaskMonitor::update(const mjData& data, double t) {
     const int o2 = geom_object_[static_cast<std::size_t>(g2)];
     const int f1 = geom_finger_[static_cast<std::size_t>(g1)];
     const int f2 = geom_finger_[static_cast<std::size_t>(g2)];
-    const auto touch = [&](int object, int finger) {
-      std::uint8_t& fingers = touching_[static_cast<std::size_t>(object)];
-      fingers = static_cast<std::uint8_t>(fingers | finger_bit(finger));
-    };
     if (o1 >= 0 && f2 >= 0) touch(o1, f2);
     if (o2 >= 0 && f1 >= 0) touch(o2, f1);
   }
@@ -180,12 +180,12 @@ void TaskMonitor::update(const mjData& data, double t) {
     // Where it rests untouched is its support height (not while a gripper lifts it slowly).
     const bool touched = touching_[i] != 0;
     if (resting && !touched && o.resting_for >= config_.settle_time) o.rest_z = c[2];
-    // A bottle lying in a target that is not a container is not placed: it fell over there
-    // (the participant may still set it upright).
-    if (o.placed && (o.held || !inside || o.knocked_over)) {
+    // Where it may count as placed: inside its target, and not fallen over there (a bottle
+    // lying on a table or shelf target is not where the task wants it).
+    const bool placeable = inside && !o.knocked_over;
+    if (o.placed && (o.held || !placeable)) {
       o.placed = false;
-    } else if (!o.placed && inside && !o.knocked_over && resting &&
-               o.resting_for >= config_.settle_time) {
+    } else if (!o.placed && placeable && resting && o.resting_for >= config_.settle_time) {
       o.placed = true;
       emit(TaskEventKind::placed, index, o.side, t);
     }
