@@ -334,6 +334,13 @@ ik:
     # integer, 0 .. 1000
     lookahead_steps: 30
 
+    # The elbow (a chain joint named *_4_joint, TIAGo's arm_{side}_4_joint) is near the straight arm
+    # below this angle; there a tracking step that would bend it further toward its lower limit
+    # takes instead a solution within the step that does not, if there is one: the elbow keeps to
+    # the side of the straight arm with the room to follow. 0 disables it.
+    # number, rad, 0.0 .. 1.0
+    elbow_straight_band: 0.2
+
     # Iteration budget of one tracking step (forward kinematics + Jacobian evaluations); from the
     # previous solution a reachable target takes 2-4.
     # integer, 1 .. 10000

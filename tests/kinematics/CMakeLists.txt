@@ -6,7 +6,7 @@ bodyfollow_test(kinematics_tests
     kdl_agreement_test.cpp
     allocation_test.cpp
     ik_random_test.cpp ik_pose_error_test.cpp ik_solver_test.cpp ik_teleop_test.cpp ik_allocation_test.cpp
-    ik_track_lookahead_test.cpp
+    ik_track_lookahead_test.cpp ik_track_elbow_test.cpp
   DEPENDS bodyfollow::kinematics bodyfollow_kdl_reference)
 target_sources(kinematics_tests PRIVATE ik_sqp_test.cpp)
 

@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "bodyfollow/core/config_schema.hpp"
 
@@ -18,6 +19,10 @@ constexpr double kPi = 3.141592653589793;
 constexpr double kSlowDownAtLeast = 0.5;
 // Iterations of each damped least squares run of the look-ahead.
 constexpr int kLookaheadIterations = 8;
+// Iterations of the damped least squares run that keeps the elbow bent.
+constexpr int kElbowIterations = 20;
+// The elbow joint is found by name: TIAGo's arm_{side}_4_joint.
+constexpr std::string_view kElbowSuffix = "_4_joint";
 
 bool is_finite(const Pose& X) {
   return X.translation().allFinite() && X.linear().allFinite();
@@ -56,6 +61,10 @@ IkSolver::IkSolver(Chain chain, const IkConfig& config)
       random_(static_cast<std::uint64_t>(config.seed)) {
   (void)nonempty(chain_);
   const int n = chain_.dof();
+  for (int i = 0; i < n; ++i) {
+    const std::string& name = chain_.joint_names()[static_cast<std::size_t>(i)];
+    if (name.ends_with(kElbowSuffix)) elbow_ = i;
+  }
   limits_.lower.resize(n);
   limits_.upper.resize(n);
   sample_lower_.resize(n);
@@ -275,6 +284,34 @@ bool IkSolver::steer_toward(const Pose& X_RG, const Pose& X_future, const JointV
   return true;
 }
 
+void IkSolver::keep_elbow_bent(const Pose& X_RG, const JointVector& start, const IkBox& step_box,
+                               IkBudgetTracker& tracker, JointVector& q, IkResult& result) {
+  // Near the straight arm the elbow has two ways on: bent one way or the other (with the upper
+  // arm turned about half a turn). Below the straight arm its range ends within 0.4 rad
+  // (TIAGo's arm_4 >= -0.39), above it has 2.3 rad. Where the target can be followed either
+  // way a local step takes whichever its least squares lands on, and on the short side the
+  // arm meets the limit as soon as the target asks the elbow to bend more, with the other way
+  // half a turn of the upper arm off (docs/ik.md, "Where the straight arm is"). So a step that
+  // bends the elbow toward its lower limit there is replaced by one within the step that does
+  // not, if that reaches the target. Short of the straight arm that is a self-motion keeping
+  // the elbow bent (the straight-arm angle moves with the other joints): the arm passes the
+  // target's closest approach to the straight arm still bent the long way.
+  const int e = elbow_;
+  if (!(q[e] < config_.teleop.elbow_straight_band) || !(q[e] < start[e])) return;
+  if (!(step_box.upper[e] > start[e])) return;
+  IkBox box = step_box;
+  box.lower[e] = start[e];
+  JointVector q_bent = start;
+  q_bent[e] = 2.0 * start[e] - q[e];  // as far above as the step went below
+  box.project(q_bent);
+  const DlsStop stop =
+      dls_.run(chain_, X_RG, box, q_bent, kElbowIterations, tracker, nullptr, &speed_scale_);
+  if (!dls_.evaluated() || stop != DlsStop::converged) return;
+  q = q_bent;
+  finish(result, dls_.error());
+  result.status = IkStatus::solved;
+}
+
 IkResult IkSolver::track_step(const Pose& X_RG, const JointVector& q_current, double dt,
                               IkBudgetTracker& tracker, const Pose* X_future) {
   IkResult result;
@@ -382,6 +419,9 @@ IkResult IkSolver::track_step(const Pose& X_RG, const JointVector& q_current, do
     chain_.forward(q, X_RT);
     result.status = IkStatus::step_limited;
     finish(result, pose_error(X_RG, X_RT));
+  }
+  if (elbow_ >= 0 && config_.teleop.elbow_straight_band > 0.0) {
+    keep_elbow_bent(X_RG, start, step_box, tracker, q, result);
   }
   result.iterations = tracker.used();
   result.q = q;

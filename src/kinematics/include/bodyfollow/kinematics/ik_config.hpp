@@ -34,6 +34,7 @@ struct IkTeleopConfig {
   double margin_yield = 0.7;
   double posture_gain = 0.8;
   int lookahead_steps = 30;
+  double elbow_straight_band = 0.2;
   int max_iterations = 60;
   double timeout = 0.001;
 
@@ -65,6 +66,12 @@ struct IkTeleopConfig {
               "extrapolated this many steps; when that predicted target would be out of reach "
               "at the velocity limits, the self-motion of this step heads for where it can be "
               "reached. 0 disables it.");
+    v.number("elbow_straight_band", elbow_straight_band, "rad", 0.0, 1.0,
+             "The elbow (a chain joint named *_4_joint, TIAGo's arm_{side}_4_joint) is near the "
+             "straight arm below this angle; there a tracking step that would bend it further "
+             "toward its lower limit takes instead a solution within the step that does not, "
+             "if there is one: the elbow keeps to the side of the straight arm with the room "
+             "to follow. 0 disables it.");
     v.integer("max_iterations", max_iterations, 1, 10000,
               "Iteration budget of one tracking step (forward kinematics + Jacobian "
               "evaluations); from the previous solution a reachable target takes 2-4.");

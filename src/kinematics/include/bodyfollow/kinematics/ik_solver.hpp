@@ -70,6 +70,8 @@ class IkSolver {
                     JointVector& q, PoseError& error);
   // The weighted error left toward X_future after a run from q inside the tracking box of
   // `horizon` seconds (0: reached; ∞: no budget).
+  void keep_elbow_bent(const Pose& X_RG, const JointVector& start, const IkBox& step_box,
+                       IkBudgetTracker& tracker, JointVector& q, IkResult& result);
   double future_miss(const JointVector& q, const Pose& X_future, double horizon, int iterations,
                      IkBudgetTracker& tracker);
 
@@ -83,6 +85,7 @@ class IkSolver {
   IkDls dls_;
   IkSqp sqp_;
   IkRandom random_;
+  int elbow_ = -1;                  // the elbow joint's index (-1: the chain has none)
   IkTargetHistory history_;         // the tracking stream's recent targets (look-ahead)
   double margin_fraction_ = 1.0;    // of margin_ that tracking_box keeps (soft margins: less)
   bool nearest_converged_ = false;  // the last track_step found a solution (maybe far)
