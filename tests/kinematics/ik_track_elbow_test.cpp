@@ -1,5 +1,5 @@
 // Tracking through the straight arm: the elbow keeps to the side of it with the room to
-// follow (docs/ik.md, "Teleoperation tracking", step 5).
+// follow (docs/ik.md, "Teleoperation tracking", step 4).
 #include <gtest/gtest.h>
 
 #include <array>
