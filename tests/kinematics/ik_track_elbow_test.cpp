@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "allocation_counter.hpp"
 #include "bodyfollow/kinematics/ik_solver.hpp"
 #include "bodyfollow/kinematics/named_chains.hpp"
 #include "ik_test_helpers.hpp"
@@ -54,7 +55,8 @@ const std::vector<std::array<double, 7>>& knots() {
 struct Followed {
   int steps = 0;
   int solved = 0;
-  double lowest_elbow = 10.0;  // rad
+  double lowest_elbow = 10.0;   // rad
+  std::size_t allocations = 0;  // in the tracking steps
 };
 
 Followed follow(const IkConfig& config) {
@@ -74,7 +76,13 @@ Followed follow(const IkConfig& config) {
     const JointVector to = joints(knots()[k]);
     for (int step = 1; step <= kStepsPerKnot; ++step) {
       const JointVector q_path = from + (static_cast<double>(step) / kStepsPerKnot) * (to - from);
-      const IkResult r = solver.track(fk(chain, q_path), q, kDt, iterations(60));
+      const Pose X_RG = fk(chain, q_path);
+      IkResult r;
+      {
+        const testing::AllocationScope scope;
+        r = solver.track(X_RG, q, kDt, iterations(60));
+        out.allocations += scope.allocations();
+      }
       EXPECT_TRUE(chain.within_limits(r.q)) << "step " << out.steps;
       for (int i = 0; i < chain.dof(); ++i) {
         EXPECT_LE(std::abs(r.q[i] - q[i]),
@@ -94,11 +102,13 @@ TEST(IkTrack, AtTheStraightArmTheElbowKeepsToTheSideWithRoom) {
   const Followed f = follow(IkConfig{});
   EXPECT_EQ(f.solved, f.steps);
   EXPECT_GT(f.lowest_elbow, 0.0);  // never bent toward its lower limit
+  EXPECT_EQ(f.allocations, 0u);    // the elbow's extra run too (it runs at control rate)
 }
 
 // Without it (elbow_straight_band 0, the behaviour before) the elbow bends the other way at
-// the straight arm, down to its margin (-0.29 rad), and then the path's targets are out of
-// reach within the velocity limits: what the test above guards against.
+// the straight arm, down to its margin (-0.29 rad) or just past it (the soft margins), and then
+// the path's targets are out of reach within the velocity limits: what the test above guards
+// against.
 TEST(IkTrack, WithoutTheElbowRuleItBendsTowardItsLowerLimit) {
   IkConfig config;
   config.teleop.elbow_straight_band = 0.0;

@@ -68,10 +68,13 @@ class IkSolver {
   bool steer_toward(const Pose& X_RG, const Pose& X_future, const JointVector& start,
                     const IkBox& step_box, double dt, int iterations, IkBudgetTracker& tracker,
                     JointVector& q, PoseError& error);
-  // The weighted error left toward X_future after a run from q inside the tracking box of
-  // `horizon` seconds (0: reached; ∞: no budget).
+  // The straight elbow: if q (this step's answer) bends the elbow below the band and lower
+  // than start, replaces it by a solution of X_RG within step_box whose elbow does not go
+  // lower, if there is one (result then solved).
   void keep_elbow_bent(const Pose& X_RG, const JointVector& start, const IkBox& step_box,
                        IkBudgetTracker& tracker, JointVector& q, IkResult& result);
+  // The weighted error left toward X_future after a run from q inside the tracking box of
+  // `horizon` seconds (0: reached; ∞: no budget).
   double future_miss(const JointVector& q, const Pose& X_future, double horizon, int iterations,
                      IkBudgetTracker& tracker);
 
