@@ -1,6 +1,9 @@
 #pragma once
 // Shared by the IK tests: iteration-only budgets (no clock, so every result is reproducible)
-// FK as a value, and a comfortable arm configuration.
+// FK as a value, a comfortable arm configuration, and the tracking step's limits checked.
+#include <gtest/gtest.h>
+
+#include <cmath>
 #include <limits>
 
 #include "bodyfollow/kinematics/chain.hpp"
@@ -24,6 +27,19 @@ inline kinematics::JointVector comfortable(const kinematics::Chain& chain) {
   q[1] = 0.3;  // shoulder down a little
   q[3] = 1.2;  // elbow bent
   return q;
+}
+
+// A tracking step from `from` to `to` over dt: no joint past a limit, none faster than its
+// velocity limit.
+inline void expect_within_limits_and_speed(const kinematics::Chain& chain,
+                                           const kinematics::JointVector& from,
+                                           const kinematics::JointVector& to, double dt, int step) {
+  ASSERT_TRUE(chain.within_limits(to)) << "step " << step;
+  for (int i = 0; i < chain.dof(); ++i) {
+    const double max_step = chain.limits()[static_cast<std::size_t>(i)].velocity * dt;
+    EXPECT_LE(std::abs(to[i] - from[i]), max_step * (1 + 1e-12) + 1e-15)
+        << "joint " << i << " at step " << step;
+  }
 }
 
 }  // namespace bodyfollow::testing

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <array>
-#include <cmath>
 #include <vector>
 
 #include "allocation_counter.hpp"
@@ -63,9 +62,7 @@ Followed follow(const IkConfig& config) {
   const Chain chain = named_chain(testing::tiago_model(), "right_arm");
   IkSolver solver(chain, config);
   const auto joints = [](const std::array<double, 7>& k) {
-    JointVector q(7);
-    for (int i = 0; i < 7; ++i) q[i] = k[static_cast<std::size_t>(i)];
-    return q;
+    return JointVector(Eigen::Map<const Eigen::Matrix<double, 7, 1>>(k.data()));
   };
   Followed out;
   // Where the tracker was at step 960 in that run: the path's pose, its self-motion elsewhere
@@ -83,12 +80,7 @@ Followed follow(const IkConfig& config) {
         r = solver.track(X_RG, q, kDt, iterations(60));
         out.allocations += scope.allocations();
       }
-      EXPECT_TRUE(chain.within_limits(r.q)) << "step " << out.steps;
-      for (int i = 0; i < chain.dof(); ++i) {
-        EXPECT_LE(std::abs(r.q[i] - q[i]),
-                  chain.limits()[static_cast<std::size_t>(i)].velocity * kDt * (1 + 1e-12))
-            << "joint " << i << " at step " << out.steps;
-      }
+      testing::expect_within_limits_and_speed(chain, q, r.q, kDt, out.steps);
       out.solved += r.solved() ? 1 : 0;
       out.lowest_elbow = std::min(out.lowest_elbow, r.q[3]);
       ++out.steps;

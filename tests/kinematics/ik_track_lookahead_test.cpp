@@ -15,19 +15,9 @@ namespace {
 constexpr double kDt = 0.01;  // 100 Hz
 
 using testing::comfortable;
+using testing::expect_within_limits_and_speed;
 using testing::fk;
 using testing::iterations;
-
-// No joint faster than its velocity limit, none past a limit.
-void expect_within_limits_and_speed(const Chain& chain, const JointVector& from,
-                                    const JointVector& to, int step) {
-  ASSERT_TRUE(chain.within_limits(to)) << "step " << step;
-  for (int i = 0; i < chain.dof(); ++i) {
-    const double max_step = chain.limits()[static_cast<std::size_t>(i)].velocity * kDt;
-    EXPECT_LE(std::abs(to[i] - from[i]), max_step * (1 + 1e-12) + 1e-15)
-        << "joint " << i << " at step " << step;
-  }
-}
 
 TEST(IkTargetHistory, ExtrapolatesTheLastStepsVelocity) {
   IkTargetHistory history;
@@ -72,7 +62,7 @@ TEST(IkTrack, SoftMarginsReachATargetOnlyReachableInsideTheMargin) {
     int solved = 0;
     for (int step = 0; step < 300; ++step) {
       const IkResult r = solver.track(X_RG, q, kDt, iterations(60));
-      expect_within_limits_and_speed(chain, q, r.q, step);
+      expect_within_limits_and_speed(chain, q, r.q, kDt, step);
       solved += r.solved() ? 1 : 0;
       q = r.q;
     }
@@ -148,7 +138,7 @@ TEST(IkTrack, LookAheadIsDeterministicOnAStream) {
     const IkResult rb = b.track(X_RG, qb, kDt, iterations(60));
     ASSERT_EQ(ra.status, rb.status) << "step " << step;
     for (int i = 0; i < chain.dof(); ++i) ASSERT_EQ(ra.q[i], rb.q[i]) << "step " << step;
-    expect_within_limits_and_speed(chain, qa, ra.q, step);
+    expect_within_limits_and_speed(chain, qa, ra.q, kDt, step);
     solved += ra.solved() ? 1 : 0;
     qa = ra.q;
     qb = rb.q;

@@ -298,8 +298,7 @@ void IkSolver::keep_elbow_bent(const Pose& X_RG, const JointVector& start, const
   // target's closest approach to the straight arm still bent the long way.
   const int e = elbow_;
   if (!(q[e] < config_.teleop.elbow_straight_band) || !(q[e] < start[e])) return;
-  if (!(step_box.upper[e] > start[e])) return;
-  IkBox box = step_box;
+  IkBox box = step_box;  // start lies in it: with the elbow floored there it is still a box
   box.lower[e] = start[e];
   JointVector q_bent = start;
   q_bent[e] = 2.0 * start[e] - q[e];  // as far above as the step went below
