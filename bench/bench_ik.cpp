@@ -287,8 +287,8 @@ JointVector uniform_configuration(const Chain& chain, kinematics::IkRandom& rand
 //    4th path is centred on the wrist singularity (arm_*_6_joint = 0), every 4th + 1 swings
 //    the elbow between 0.02 and 0.58 rad (arm_*_4_joint). That was meant to stop short of
 //    the straight arm, but TIAGo's straight arm is not at 0: the links' offsets put it at
-//    0.02-0.18 rad, moving with the other joints (docs/ik.md), so these paths pass through
-//    it. Keeping them as they are keeps the benchmark as hard as its published figures; a
+//    0.02-0.18 rad, moving with the other joints (docs/ik-experiments.md), so these paths pass
+//    through it. Keeping them as they are keeps the benchmark as hard as its published figures; a
 //    floor above the straight arm would remove 40 % of the near-singular steps.
 //  - sweep: a stress test: every joint sweeps 40-100 % of its range about mid-range at up
 //    to 1/2 of its velocity limit, constantly crossing singularities and nearing limits.

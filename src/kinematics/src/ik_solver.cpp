@@ -291,9 +291,9 @@ void IkSolver::keep_elbow_bent(const Pose& X_RG, const JointVector& start, const
   // (TIAGo's arm_4 >= -0.39), above it has 2.3 rad. Where the target can be followed either
   // way a local step takes whichever its least squares lands on, and on the short side the
   // arm meets the limit as soon as the target asks the elbow to bend more, with the other way
-  // half a turn of the upper arm off (docs/ik.md, "Where the straight arm is"). So a step that
-  // bends the elbow toward its lower limit there is replaced by one within the step that does
-  // not, if that reaches the target. Short of the straight arm that is a self-motion keeping
+  // half a turn of the upper arm off (docs/ik-experiments.md, "Where the straight arm is"). So a
+  // step that bends the elbow toward its lower limit there is replaced by one within the step that
+  // does not, if that reaches the target. Short of the straight arm that is a self-motion keeping
   // the elbow bent (the straight-arm angle moves with the other joints): the arm passes the
   // target's closest approach to the straight arm still bent the long way.
   const int e = elbow_;
