@@ -1,6 +1,6 @@
-// Where the left hand can hold a carried object level close to the body (docs/study.md, coupled
-// driving backward with a loaded hand): for grasp-frame positions in base_footprint near the
-// body, whether the 7-DoF left arm ("left_grasp", from torso_lift_link) reaches a level hand
+// Where the left hand can hold a carried object level close to the body (docs/study-experiments.md,
+// coupled driving backward with a loaded hand): for grasp-frame positions in base_footprint near
+// the body, whether the 7-DoF left arm ("left_grasp", from torso_lift_link) reaches a level hand
 // pointing forward, or turned outward about the vertical (which keeps a held bottle upright),
 // with the torso lift fixed at 0.20 m as it is while driving. One-shot solves
 // (IkSolver::solve, 20,000 iterations) from a bent-elbow seed.

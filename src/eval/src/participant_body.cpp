@@ -456,8 +456,9 @@ void ParticipantBody::begin_tick(double t, const core::RobotState& robot,
     if (!coupled(modes.torso) && std::abs(d) > 0.6 * controller_.torso.step) {
       // Presses the torso does not follow (the safety layer holds it; the display shows it
       // blocked) end after as many as a refused drive gets, and the person works from this
-      // height. Traced under the no-slip physics tried (docs/study.md): seed 3, participant 4
-      // pressed torso-down about 300 times at bottle_2's table until the trial timed out.
+      // height. Traced under the no-slip physics tried (docs/study-experiments.md): seed 3,
+      // participant 4 pressed torso-down about 300 times at bottle_2's table until the trial timed
+      // out.
       if (still_presses_ == 0 || std::abs(robot.torso - press_from_) >= kSeenToRise) {
         press_from_ = robot.torso;
         still_presses_ = 0;

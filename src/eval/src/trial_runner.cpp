@@ -191,8 +191,8 @@ bool TrialLoop::step() {
       }
     }
     // A bottle fallen over: the person sees it fall, and the trial fails there (a tipped
-    // bottle is not set upright again; docs/study.md has a participant who tried, and why it
-    // was not kept). The task monitor does not count it placed either.
+    // bottle is not set upright again; docs/study-experiments.md has a participant who tried, and
+    // why it was not kept). The task monitor does not count it placed either.
     if (event.kind == sim::TaskEventKind::knocked_over && s.failure.empty()) {
       s.failure = "knocked_over:" + s.scene.objects[static_cast<std::size_t>(event.object)].name +
                   " during " + std::string(s.participant->activity());

@@ -1,5 +1,5 @@
 #pragma once
-// The study's results tables as CSV text (layout: docs/study.md, "Results"): trials.csv, a
+// The study's results tables as CSV text (layout: docs/study.md, "The study folder"): trials.csv, a
 // row per trial in protocol order, and subtasks.csv, a row per object handled. Every number
 // is printed with %.6g so a table depends only on the trials' results, never on when or
 // where they ran (a resumed study's tables equal an uninterrupted run's byte for byte).
