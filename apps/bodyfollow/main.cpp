@@ -1,10 +1,12 @@
 // bodyfollow: whole-body VR teleoperation for TIAGo++ OMNI (coupled egocentric control).
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "bodyfollow/bench/bench.hpp"
+#include "bodyfollow/eval/session_meta.hpp"
 #include "commands.hpp"
 
 int main(int argc, char** argv) {
@@ -12,7 +14,8 @@ int main(int argc, char** argv) {
       "bodyfollow — whole-body VR teleoperation of a TIAGo++ OMNI with coupled egocentric\n"
       "control: the operator steers gaze and hands; torso and base follow.\n"
       "Run `bodyfollow <command> --help` for each command."};
-  app.set_version_flag("--version", BODYFOLLOW_VERSION);
+  // The version session logs and study records carry: the release and the commit built.
+  app.set_version_flag("--version", std::string(bodyfollow::eval::software_version()));
   app.require_subcommand(1);
 
   bodyfollow::app::add_demo_command(app);

@@ -37,18 +37,18 @@ bodyfollow_module(eval
           bodyfollow::sim Threads::Threads
   PRIVATE_DEPENDS nlohmann_json::nlohmann_json ZLIB::ZLIB)
 
-# The software version written into every session log: `git describe` at configure time
-# when the source tree is a git checkout, else the project version.
+# The software version written into every session log and study record: `git describe` of the
+# checkout when the binary is built (a target that runs on every build and rewrites the header
+# only when the version changed), else the project version. At configure time it went stale
+# with every commit after it in an incremental build.
 find_package(Git QUIET)
-set(BODYFOLLOW_SOFTWARE_VERSION "${PROJECT_VERSION}")
-if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --tags
-                  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-                  OUTPUT_VARIABLE bodyfollow_git_describe
-                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE bodyfollow_git_rc)
-  if(bodyfollow_git_rc EQUAL 0 AND bodyfollow_git_describe)
-    set(BODYFOLLOW_SOFTWARE_VERSION "${PROJECT_VERSION}+${bodyfollow_git_describe}")
-  endif()
-endif()
-set_source_files_properties(src/session_meta.cpp PROPERTIES COMPILE_DEFINITIONS
-                            "BODYFOLLOW_SOFTWARE_VERSION=\"${BODYFOLLOW_SOFTWARE_VERSION}\"")
+set(bodyfollow_version_header ${CMAKE_CURRENT_BINARY_DIR}/generated/bodyfollow_software_version.hpp)
+add_custom_target(bodyfollow_software_version
+                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${BODYFOLLOW_SOURCE_DIR}
+                          -DPROJECT_VERSION=${PROJECT_VERSION} -DGIT_EXECUTABLE=${GIT_EXECUTABLE}
+                          -DOUT=${bodyfollow_version_header}
+                          -P ${BODYFOLLOW_SOURCE_DIR}/cmake/WriteSoftwareVersion.cmake
+                  BYPRODUCTS ${bodyfollow_version_header}
+                  COMMENT "Software version from git describe" VERBATIM)
+add_dependencies(bodyfollow_eval bodyfollow_software_version)
+target_include_directories(bodyfollow_eval PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -21,3 +21,8 @@ add_test(NAME sim_unguarded
          COMMAND bodyfollow sim --scene training --mode coupled --seconds 1 --unguarded)
 set_tests_properties(sim_unguarded PROPERTIES PASS_REGULAR_EXPRESSION
                      "scripted operator, unguarded:")
+
+# The version in session logs and study records is the commit built, not the one configured.
+add_test(NAME software_version
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/software_version.sh $<TARGET_FILE:bodyfollow>
+                 ${BODYFOLLOW_SOURCE_DIR} ${PROJECT_VERSION})

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "bodyfollow/core/names.hpp"
+#include "bodyfollow_software_version.hpp"  // generated on every build (src/eval/CMakeLists.txt)
 
 namespace bodyfollow::eval {
 namespace {
