@@ -18,6 +18,6 @@ add_library(bodyfollow_bench
 target_include_directories(bodyfollow_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bodyfollow_bench
   PUBLIC CLI11::CLI11
-  PRIVATE bodyfollow::core bodyfollow::config bodyfollow::kinematics bodyfollow::eval bodyfollow::gui bodyfollow::sim bodyfollow_kdl_reference nlohmann_json::nlohmann_json)
-target_compile_definitions(bodyfollow_bench PRIVATE BODYFOLLOW_SOURCE_DIR="${BODYFOLLOW_SOURCE_DIR}")
+  PRIVATE bodyfollow::core bodyfollow::config bodyfollow::kinematics bodyfollow::eval bodyfollow::gui bodyfollow::sim bodyfollow_kdl_reference bodyfollow_data_paths
+          nlohmann_json::nlohmann_json)
 bodyfollow_apply_flags(bodyfollow_bench)

@@ -15,13 +15,13 @@
 #include "bodyfollow/gui/display_renderer.hpp"
 #include "bodyfollow/gui/example_states.hpp"
 #include "bodyfollow/gui/jpeg_encoder.hpp"
+#include "data_paths.hpp"
 
 namespace bodyfollow::bench {
 namespace {
 
 struct DisplayBenchOptions {
-  std::string urdf =
-      std::string(BODYFOLLOW_SOURCE_DIR) + "/models/tiago_dual_omni/tiago_dual_omni.urdf";
+  std::string urdf = app::default_urdf().string();
   int frames = 400;
   int quality = 85;
   int camera_width = 640;  // the TIAGo head camera's size; scaled up to the frame

@@ -39,6 +39,7 @@
 #include "bodyfollow/kinematics/ik_random.hpp"
 #include "bodyfollow/kinematics/ik_solver.hpp"
 #include "bodyfollow/kinematics/named_chains.hpp"
+#include "data_paths.hpp"
 
 namespace bodyfollow::bench {
 namespace {
@@ -55,8 +56,7 @@ const std::vector<std::string> kIkChains{"right_arm",  "left_arm",   "right_gras
 enum class PathStyle { teleop, sweep };  // tracking workloads, see joint_path()
 
 struct IkBenchOptions {
-  std::string urdf =
-      std::string(BODYFOLLOW_SOURCE_DIR) + "/models/tiago_dual_omni/tiago_dual_omni.urdf";
+  std::string urdf = app::default_urdf().string();
   std::string chains = "all";
   std::string solvers = "ours,kdl_nr_jl,kdl_lma";
   int samples = 10000;

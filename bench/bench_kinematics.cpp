@@ -11,13 +11,13 @@
 #include "bodyfollow/bench/harness.hpp"
 #include "bodyfollow/bench/kdl_reference.hpp"
 #include "bodyfollow/kinematics/named_chains.hpp"
+#include "data_paths.hpp"
 
 namespace bodyfollow::bench {
 namespace {
 
 struct KinematicsBenchOptions {
-  std::string urdf = std::string(BODYFOLLOW_SOURCE_DIR) +
-                     "/models/tiago_dual_omni/tiago_dual_omni.urdf";
+  std::string urdf = app::default_urdf().string();
   std::string chain = "right_arm";
   int batches = 200;
   int calls = 2000;
@@ -92,8 +92,8 @@ void run_kinematics_bench(const KinematicsBenchOptions& options) {
   }
   std::printf("FK + Jacobian, chain %s (%d DoF), median of %d batches x %d calls\n",
               options.chain.c_str(), chain.dof(), options.batches, options.calls);
-  std::printf("  %-44s %8.1f ns  (p99 %.1f)\n", "ours (Chain::forward_and_jacobian)",
-              ours_median, quantile(ours_ns, 0.99));
+  std::printf("  %-44s %8.1f ns  (p99 %.1f)\n", "ours (Chain::forward_and_jacobian)", ours_median,
+              quantile(ours_ns, 0.99));
   std::printf("  %-44s %8.1f ns  (p99 %.1f)\n", "KDL (FkSolverPos_recursive + JntToJac)",
               kdl_median, quantile(kdl_ns, 0.99));
   std::printf("  speedup %.2fx  (goal: ours <= 1000 ns and >= 3x faster)\n", speedup);

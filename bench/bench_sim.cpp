@@ -11,6 +11,7 @@
 #include "bodyfollow/bench/harness.hpp"
 #include "bodyfollow/sim/mujoco_robot.hpp"
 #include "bodyfollow/sim/scene_description.hpp"
+#include "data_paths.hpp"
 
 namespace bodyfollow::bench {
 namespace {
@@ -38,7 +39,7 @@ double thread_cpu_seconds() {
 }
 
 SceneFigures measure_scene(const std::string& scene, const SimBenchOptions& o) {
-  const std::filesystem::path root = BODYFOLLOW_SOURCE_DIR;
+  const std::filesystem::path root = app::data_dir();
   sim::SimConfig config;
   config.lasers.enabled = false;  // physics only
   sim::MujocoRobot robot(sim::scene_mjcf_path(root, scene), config);
@@ -74,7 +75,7 @@ void run_sim_bench(const SimBenchOptions& o) {
     }
   }
 
-  const std::filesystem::path root = BODYFOLLOW_SOURCE_DIR;
+  const std::filesystem::path root = app::data_dir();
   sim::SimConfig config;
   config.lasers.enabled = false;
   sim::MujocoRobot robot(sim::scene_mjcf_path(root, "cleaning"), config);

@@ -15,6 +15,7 @@
 #include "bodyfollow/eval/participant_profile.hpp"
 #include "bodyfollow/eval/study_protocol.hpp"
 #include "bodyfollow/eval/trial_runner.hpp"
+#include "data_paths.hpp"
 
 namespace bodyfollow::bench {
 namespace {
@@ -49,7 +50,7 @@ TrialFigures time_trial(const std::string& task, const std::string& interface,
   spec.time_limit_s = task == "cleaning" ? 900.0 : 300.0;
   spec.log_path = logs / (task + "_" + interface + ".bflog");
   std::filesystem::remove(spec.log_path);
-  spec.data_dir = BODYFOLLOW_SOURCE_DIR;
+  spec.data_dir = app::data_dir();  // $BODYFOLLOW_DATA_DIR, as `bodyfollow study` reads
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = process_cpu_seconds();
   TrialFigures f;
