@@ -24,5 +24,4 @@ target_link_libraries(bodyfollow PRIVATE
   bodyfollow::core bodyfollow::config bodyfollow::kinematics bodyfollow::session bodyfollow::gui
   bodyfollow::sim bodyfollow::stats bodyfollow::report bodyfollow::eval bodyfollow_bench bodyfollow_data_paths
   CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_definitions(bodyfollow PRIVATE BODYFOLLOW_SOURCE_DIR="${BODYFOLLOW_SOURCE_DIR}")
 bodyfollow_apply_flags(bodyfollow)

@@ -26,17 +26,13 @@ bodyfollow_test(eval_tests
 
 # Not a test: runs simulated-participant trials over seeds and prints the completion table
 # (docs in the report of issue 9).
-# The app's data folder lookup ($BODYFOLLOW_DATA_DIR, else the source tree), shared.
-add_executable(trial_completion trial_completion_main.cpp ${BODYFOLLOW_SOURCE_DIR}/apps/bodyfollow/data_paths.cpp)
-target_include_directories(trial_completion PRIVATE ${BODYFOLLOW_SOURCE_DIR}/apps/bodyfollow)
-target_link_libraries(trial_completion PRIVATE bodyfollow::eval)
-target_compile_definitions(trial_completion PRIVATE BODYFOLLOW_SOURCE_DIR="${BODYFOLLOW_SOURCE_DIR}")
+# The app's data folder lookup ($BODYFOLLOW_DATA_DIR, else the source tree): bodyfollow_data_paths.
+add_executable(trial_completion trial_completion_main.cpp)
+target_link_libraries(trial_completion PRIVATE bodyfollow::eval bodyfollow_data_paths)
 bodyfollow_apply_flags(trial_completion)
 
-add_executable(trial_trace trial_trace_main.cpp ${BODYFOLLOW_SOURCE_DIR}/apps/bodyfollow/data_paths.cpp)
-target_include_directories(trial_trace PRIVATE ${BODYFOLLOW_SOURCE_DIR}/apps/bodyfollow)
-target_link_libraries(trial_trace PRIVATE bodyfollow::eval)
-target_compile_definitions(trial_trace PRIVATE BODYFOLLOW_SOURCE_DIR="${BODYFOLLOW_SOURCE_DIR}")
+add_executable(trial_trace trial_trace_main.cpp)
+target_link_libraries(trial_trace PRIVATE bodyfollow::eval bodyfollow_data_paths)
 bodyfollow_apply_flags(trial_trace)
 
 # Trials on the MuJoCo scenes: slow, labelled `trial` to run alone (`ctest -L trial`).
